@@ -1,0 +1,6 @@
+add_subdirectory(solver)
+add_subdirectory(convert)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/service/CMakeLists.txt)
+  add_subdirectory(service)
+endif()
+add_subdirectory(tools)

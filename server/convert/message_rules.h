@@ -1,0 +1,24 @@
+// MessageRules (internal to server/convert): the checks that only make sense
+// on the API message, before it is resolved into solver structs, and the
+// translation of a solver validation error back to the field the user typed.
+//
+// Thread safety: stateless functions.
+#pragma once
+
+#include "solver/status.h"
+#include "swingplate/v1/scenario.pb.h"
+
+namespace swingplate::convert {
+
+// Every set number finite and within its ParameterSpecs range; viscosity and
+// damping factor not both set at one level; enum values known.
+Status CheckMessageRules(const v1::Scenario& message);
+
+// The solver validates resolved values and names resolved fields (e.g.
+// "model.link2.stiffness_n_per_m"). When the user did not set that field but a
+// field it was derived from (model.stiffness_n_per_m, model.delta_l_m,
+// model.damping_factor, ...), the error is re-addressed to that field; the rule
+// then says which resolved value was checked.
+Status AttributeSolverError(const v1::Scenario& message, const Status& solver_error);
+
+}  // namespace swingplate::convert

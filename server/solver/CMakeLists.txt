@@ -1,0 +1,18 @@
+# The solver: the swinging-plate model, pure C++ and Eigen (no gRPC, no protobuf).
+add_library(swingplate_solver STATIC
+  channels.cc
+  dynamics.cc
+  equilibrium.cc
+  friction.cc
+  equations_of_motion.cc
+  integrators.cc
+  kinematics.cc
+  member_force_analysis.cc
+  parameters.cc
+  scenario.cc
+  simulation.cc
+  status.cc
+)
+target_include_directories(swingplate_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(swingplate_solver PUBLIC Eigen3::Eigen)
+target_compile_options(swingplate_solver PRIVATE ${SWINGPLATE_WARNINGS})

@@ -1,0 +1,194 @@
+#include "solver/dynamics.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
+namespace swingplate {
+namespace {
+
+inline double Cross(const Vector2& a, const Vector2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// Moment of inertia of link k about its ground hinge.
+inline double HingeInertia(const LinkParameters& l) { return l.inertia + l.mass * l.com_distance * l.com_distance; }
+
+}  // namespace
+
+Eigen::Matrix<double, 6, 3> HingeAngleJacobian(const Kinematics& k) {
+  Eigen::Matrix<double, 6, 3> j;
+  const RowVector3 e3(0.0, 0.0, 1.0);
+  for (int i = 0; i < 3; ++i) {
+    j.row(2 * i) = k.links[static_cast<size_t>(i)].d_angle;
+    j.row(2 * i + 1) = k.links[static_cast<size_t>(i)].d_angle - e3;
+  }
+  return j;
+}
+
+Eigen::Vector3d MemberForces(const Parameters& p, const Kinematics& k) {
+  Eigen::Vector3d n;
+  for (int i = 0; i < 3; ++i) {
+    const LinkParameters& l = p.links[static_cast<size_t>(i)];
+    const LinkKinematics& lk = k.links[static_cast<size_t>(i)];
+    n[i] = l.stiffness * (lk.length - l.length) + l.viscosity * lk.length_rate;  // eq 12
+  }
+  return n;
+}
+
+Eigen::Matrix3d MassMatrix(const Parameters& p, const Kinematics& k) {
+  Eigen::Matrix3d a = p.plate_mass * k.plate_com_jacobian.transpose() * k.plate_com_jacobian;
+  a(2, 2) += p.plate_inertia;
+  for (int i = 0; i < 3; ++i) {
+    const RowVector3& d = k.links[static_cast<size_t>(i)].d_angle;
+    a.noalias() += HingeInertia(p.links[static_cast<size_t>(i)]) * d.transpose() * d;
+  }
+  return a;
+}
+
+Eigen::Vector3d GeneralizedForces(const Parameters& p, const Kinematics& k) {
+  const Eigen::Vector3d n = MemberForces(p, k);
+  const Vector2 gravity_plate(p.plate_mass * p.gravity, 0.0);
+  Eigen::Vector3d f = k.plate_com_jacobian.transpose() * (gravity_plate - p.plate_mass * k.plate_com_acc_bias);
+  for (int i = 0; i < 3; ++i) {
+    const LinkParameters& l = p.links[static_cast<size_t>(i)];
+    const LinkKinematics& lk = k.links[static_cast<size_t>(i)];
+    // Link turning about its ground hinge: inertia term, gravity moment
+    // -m g d sin(phi) (sin phi = u.y), and the member force along dL.
+    const double moment = -HingeInertia(l) * lk.angle_acc_bias - l.mass * p.gravity * l.com_distance * lk.u.y();
+    f.noalias() += moment * lk.d_angle.transpose() - n[i] * lk.d_length.transpose();
+  }
+  return f;
+}
+
+void LagrangeLoads(const Parameters& p, const Kinematics& k, AffineLoads* out) {
+  const Eigen::Matrix3d a = MassMatrix(p, k);
+  const Eigen::Vector3d f = GeneralizedForces(p, k);
+  const Eigen::LLT<Eigen::Matrix3d> llt(a);
+  // qddot = A^-1 (F - Jtheta^T M)   (eqs 9, 10, 13)
+  out->qddot0 = llt.solve(f);
+  out->qddot_gain = -llt.solve(HingeAngleJacobian(k).transpose());
+
+  const Eigen::Vector3d n = MemberForces(p, k);
+  for (int i = 0; i < 3; ++i) {
+    const LinkParameters& l = p.links[static_cast<size_t>(i)];
+    const LinkKinematics& lk = k.links[static_cast<size_t>(i)];
+    const double io = HingeInertia(l);
+    // phiddot_k = dphi_k qddot + bias, affine in M.
+    const double phidd0 = lk.d_angle.dot(out->qddot0) + lk.angle_acc_bias;
+    const Eigen::Matrix<double, 1, 6> phidd_gain = lk.d_angle * out->qddot_gain;
+    // Moment about the ground hinge (eq 14 via link equilibrium):
+    // io phiddot = -m g d sin(phi) + L T_2k - M_{2k-1} - M_{2k}.
+    const int jg = 2 * i + 1, jp = 2 * i + 2;  // ground and plate hinge numbers
+    const double t0 = (io * phidd0 + l.mass * p.gravity * l.com_distance * lk.u.y()) / lk.length;
+    Eigen::Matrix<double, 1, 6> t_gain = io * phidd_gain;
+    t_gain[jg - 1] += 1.0;
+    t_gain[jp - 1] += 1.0;
+    t_gain /= lk.length;
+    out->force0[ForceIndexN(jp)] = n[i];
+    out->force_gain.row(ForceIndexN(jp)).setZero();
+    out->force0[ForceIndexT(jp)] = t0;
+    out->force_gain.row(ForceIndexT(jp)) = t_gain;
+    // Force balance: m a_S = F_ground + F_plate + m g ex, F_plate = N u + T w.
+    const double md = l.mass * l.com_distance;
+    const Vector2 fg0 = md * (phidd0 * lk.w - lk.angle_rate * lk.angle_rate * lk.u) - n[i] * lk.u - t0 * lk.w -
+                        Vector2(l.mass * p.gravity, 0.0);
+    const Eigen::Matrix<double, 1, 6> fg_gain_w = md * phidd_gain - t_gain;  // along w
+    out->force0[ForceIndexN(jg)] = fg0.y();
+    out->force0[ForceIndexT(jg)] = fg0.x();
+    out->force_gain.row(ForceIndexN(jg)) = lk.w.y() * fg_gain_w;
+    out->force_gain.row(ForceIndexT(jg)) = lk.w.x() * fg_gain_w;
+  }
+}
+
+void NewtonEulerLoads(const Parameters& p, const Kinematics& k, AffineLoads* out) {
+  // Unknowns z = (qddot(3), T2, T4, T6, Fg1x, Fg1y, Fg2x, Fg2y, Fg3x, Fg3y).
+  Eigen::Matrix<double, 12, 12> a = Eigen::Matrix<double, 12, 12>::Zero();
+  Eigen::Matrix<double, 12, 7> b = Eigen::Matrix<double, 12, 7>::Zero();  // col 0: constant, 1..6: per M_j
+  const Eigen::Vector3d n = MemberForces(p, k);
+  for (int i = 0; i < 3; ++i) {
+    const LinkParameters& l = p.links[static_cast<size_t>(i)];
+    const LinkKinematics& lk = k.links[static_cast<size_t>(i)];
+    const int row = 3 * i, t_col = 3 + i, fg_col = 6 + 2 * i;
+    const double md = l.mass * l.com_distance;
+    // a_S = d (phiddot w - phid^2 u), phiddot = dphi qddot + bias.
+    const Vector2 acc_bias = md * (lk.angle_acc_bias * lk.w - lk.angle_rate * lk.angle_rate * lk.u);
+    // m a_S - Fg - T w = m g ex + N u  (x and y rows)
+    for (int c = 0; c < 2; ++c) {
+      a.block<1, 3>(row + c, 0) = md * lk.w[c] * lk.d_angle;
+      a(row + c, t_col) = -lk.w[c];
+      a(row + c, fg_col + c) = -1.0;
+      b(row + c, 0) = (c == 0 ? l.mass * p.gravity : 0.0) + n[i] * lk.u[c] - acc_bias[c];
+    }
+    // Moment about S_k: J phiddot = (-d u) x Fg + ((L - d) u) x (N u + T w) - M_{2k-1} - M_{2k}.
+    a.block<1, 3>(row + 2, 0) = l.inertia * lk.d_angle;
+    a(row + 2, fg_col + 0) = -l.com_distance * lk.u.y();  // -(-d)(u_y Fg_x) sign from cross product
+    a(row + 2, fg_col + 1) = l.com_distance * lk.u.x();
+    a(row + 2, t_col) = -(lk.length - l.com_distance);
+    b(row + 2, 0) = -l.inertia * lk.angle_acc_bias;
+    b(row + 2, 1 + 2 * i) = -1.0;
+    b(row + 2, 2 + 2 * i) = -1.0;
+  }
+  // Plate: m4 a_S4 = -sum F_pk + m4 g ex; J4 phi7dd = sum (O_pk - S4) x (-F_pk) + sum M_2k.
+  const int row = 9;
+  for (int c = 0; c < 2; ++c) {
+    a.block<1, 3>(row + c, 0) = p.plate_mass * k.plate_com_jacobian.row(c);
+    b(row + c, 0) = (c == 0 ? p.plate_mass * p.gravity : 0.0) - p.plate_mass * k.plate_com_acc_bias[c];
+  }
+  a(row + 2, 2) = p.plate_inertia;
+  for (int i = 0; i < 3; ++i) {
+    const LinkKinematics& lk = k.links[static_cast<size_t>(i)];
+    const Vector2 arm = k.plate_hinges[i] - k.plate_com;
+    for (int c = 0; c < 2; ++c) {
+      a(row + c, 3 + i) = lk.w[c];
+      b(row + c, 0) -= n[i] * lk.u[c];
+    }
+    a(row + 2, 3 + i) = Cross(arm, lk.w);
+    b(row + 2, 0) -= n[i] * Cross(arm, lk.u);
+    b(row + 2, 2 + 2 * i) = 1.0;
+  }
+  const Eigen::Matrix<double, 12, 7> z = a.fullPivLu().solve(b);
+  out->qddot0 = z.block<3, 1>(0, 0);
+  out->qddot_gain = z.block<3, 6>(0, 1);
+  for (int i = 0; i < 3; ++i) {
+    const int jg = 2 * i + 1, jp = 2 * i + 2;
+    out->force0[ForceIndexN(jp)] = n[i];
+    out->force_gain.row(ForceIndexN(jp)).setZero();
+    out->force0[ForceIndexT(jp)] = z(3 + i, 0);
+    out->force_gain.row(ForceIndexT(jp)) = z.block<1, 6>(3 + i, 1);
+    out->force0[ForceIndexT(jg)] = z(6 + 2 * i, 0);
+    out->force_gain.row(ForceIndexT(jg)) = z.block<1, 6>(6 + 2 * i, 1);
+    out->force0[ForceIndexN(jg)] = z(7 + 2 * i, 0);
+    out->force_gain.row(ForceIndexN(jg)) = z.block<1, 6>(7 + 2 * i, 1);
+  }
+}
+
+double KineticEnergy(const Parameters& p, const Kinematics& k, const Eigen::Vector3d& qdot) {
+  double t = 0.5 * p.plate_mass * k.plate_com_velocity.squaredNorm() + 0.5 * p.plate_inertia * qdot[2] * qdot[2];
+  for (int i = 0; i < 3; ++i) {
+    const double w = k.links[static_cast<size_t>(i)].angle_rate;
+    t += 0.5 * HingeInertia(p.links[static_cast<size_t>(i)]) * w * w;
+  }
+  return t;
+}
+
+double PotentialEnergy(const Parameters& p, const Kinematics& k) {
+  double v = -p.gravity * p.plate_mass * k.plate_com.x();
+  for (int i = 0; i < 3; ++i) {
+    const LinkParameters& l = p.links[static_cast<size_t>(i)];
+    const LinkKinematics& lk = k.links[static_cast<size_t>(i)];
+    const double s = lk.length - l.length;
+    v += -p.gravity * l.mass * l.com_distance * lk.u.x() + 0.5 * l.stiffness * s * s;
+  }
+  return v;
+}
+
+double FrictionPower(const Kinematics& k, const Vector6& torques) { return torques.dot(k.theta_rate); }
+
+double DampingPower(const Parameters& p, const Kinematics& k) {
+  double w = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const double sd = k.links[static_cast<size_t>(i)].length_rate;
+    w += p.links[static_cast<size_t>(i)].viscosity * sd * sd;
+  }
+  return w;
+}
+
+}  // namespace swingplate

@@ -1,0 +1,71 @@
+#include "solver/equations_of_motion.h"
+
+#include <algorithm>
+
+namespace swingplate {
+
+EquationsOfMotion::EquationsOfMotion(const Parameters& p, const SolverOptions& options)
+    : params_(p),
+      formulation_(options.formulation),
+      law_(FrictionLaw::FromParameters(p)),
+      solver_(law_, options.friction_method, options.friction_tolerance, options.friction_max_iterations) {
+  previous_magnitudes_ = law_.torque;  // the paper's M[0] = M_j0
+}
+
+FrictionOutcome EquationsOfMotion::Evaluate(const State& y, State* dydt, bool compute_angles) {
+  const Eigen::Vector3d q = y.head<3>();
+  const Eigen::Vector3d qdot = y.segment<3>(3);
+  EvaluateKinematics(params_, q, qdot, &eval_.kinematics, compute_angles);
+  if (formulation_ == DynamicsFormulation::kNewtonEuler) {
+    NewtonEulerLoads(params_, eval_.kinematics, &eval_.loads);
+  } else {
+    LagrangeLoads(params_, eval_.kinematics, &eval_.loads);
+  }
+  eval_.signs = FrictionSigns(eval_.kinematics.theta_rate);
+  if (eval_.signs != step_signs_) signs_changed_in_step_ = true;
+  const Vector6 start = eval_.signs.cwiseProduct(previous_magnitudes_);
+  solver_.Solve(eval_.loads, eval_.signs, start, &eval_.friction);
+  ++evaluations_;
+  iterations_ += eval_.friction.iterations;
+  max_iterations_ = std::max(max_iterations_, eval_.friction.iterations);
+  if (eval_.friction.outcome != FrictionOutcome::kConverged) return eval_.friction.outcome;
+  previous_magnitudes_ = eval_.friction.torques.cwiseAbs();
+  // Magnitudes of hinges at rest (sign 0) carry no information: keep r|F| + M0.
+  for (int j = 0; j < 6; ++j) {
+    if (eval_.signs[j] == 0.0) previous_magnitudes_[j] = law_.torque[j];
+  }
+  eval_.qddot = eval_.loads.qddot0 + eval_.loads.qddot_gain * eval_.friction.torques;  // eq 13
+  dydt->head<3>() = qdot;
+  dydt->segment<3>(3) = eval_.qddot;
+  (*dydt)[6] = FrictionPower(eval_.kinematics, eval_.friction.torques);
+  (*dydt)[7] = DampingPower(params_, eval_.kinematics);
+  return FrictionOutcome::kConverged;
+}
+
+void FillSample(const Parameters& p, double t, const State& y, const Evaluation& e, SampleValues* out) {
+  SampleValues& s = *out;
+  const Kinematics& k = e.kinematics;
+  s[kTime] = t;
+  for (int i = 0; i < 3; ++i) {
+    s[kPhi1 + i] = y[i];
+    s[kPhi1Dot + i] = y[3 + i];
+    s[kPhi1DDot + i] = e.qddot[i];
+  }
+  s[kPhi3] = k.links[1].angle;
+  s[kPhi5] = k.links[2].angle;
+  for (int i = 0; i < 3; ++i) s[kS1 + i] = k.links[static_cast<size_t>(i)].length - p.links[static_cast<size_t>(i)].length;
+  for (int j = 0; j < 6; ++j) {
+    s[kN1 + j] = e.friction.forces[ForceIndexN(j + 1)];
+    s[kT1 + j] = e.friction.forces[ForceIndexT(j + 1)];
+    s[kM1 + j] = e.friction.torques[j];
+  }
+  const Eigen::Vector3d qdot = y.segment<3>(3);
+  s[kKineticEnergy] = KineticEnergy(p, k, qdot);
+  s[kPotentialEnergy] = PotentialEnergy(p, k);
+  s[kFrictionWork] = y[6];
+  s[kDampingWork] = y[7];
+  s[kEnergyBalance] = s[kKineticEnergy] + s[kPotentialEnergy] + y[6] + y[7];
+  s[kFrictionIterations] = e.friction.iterations;
+}
+
+}  // namespace swingplate

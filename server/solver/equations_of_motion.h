@@ -1,0 +1,76 @@
+// EquationsOfMotion: the first-order system integrated by the run loop,
+//   y = (q, qdot, W_friction, W_damping),  dy/dt = (qdot, qddot, P_friction, P_damping),
+// where qddot comes from the converged solution of the implicit friction
+// system (eqs 11-14) at (q, qdot), and the two dissipated works are integrated
+// alongside so that the energy balance T + V + W = E(0) holds to the
+// integrator's accuracy.
+//
+// Holds all scratch space (kinematics, affine loads, friction solution) so an
+// evaluation allocates nothing. Warm-starts each friction solve from the
+// previous solution's magnitudes with the current signs.
+//
+// Thread safety: not thread-safe (mutable scratch); one instance per run.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "solver/channels.h"
+#include "solver/dynamics.h"
+#include "solver/friction.h"
+#include "solver/kinematics.h"
+#include "solver/scenario.h"
+
+namespace swingplate {
+
+using State = Eigen::Matrix<double, 8, 1>;
+
+struct Evaluation {
+  Kinematics kinematics;
+  AffineLoads loads;
+  FrictionSolution friction;
+  Vector6 signs = Vector6::Zero();
+  Eigen::Vector3d qddot = Eigen::Vector3d::Zero();
+};
+
+class EquationsOfMotion {
+ public:
+  EquationsOfMotion(const Parameters& p, const SolverOptions& options);
+
+  // Evaluates dy/dt at y. Returns the friction outcome; on kConverged `dydt` is
+  // valid. With compute_angles the kinematics also carries phi3, phi5, theta
+  // (for samples). The evaluation is kept in last().
+  FrictionOutcome Evaluate(const State& y, State* dydt, bool compute_angles);
+
+  const Evaluation& last() const { return eval_; }
+
+  // Stage-level sign tracking: near the turning point the six friction signs
+  // flip in different RK stages (MODEL.md reading 4). BeginStep records the
+  // signs at the step's start; SignsChangedInStep tells whether any
+  // evaluation since then saw different signs.
+  void BeginStep() {
+    step_signs_ = eval_.signs;
+    signs_changed_in_step_ = false;
+  }
+  bool SignsChangedInStep() const { return signs_changed_in_step_; }
+  long evaluations() const { return evaluations_; }
+  long iterations() const { return iterations_; }
+  int max_iterations() const { return max_iterations_; }
+
+ private:
+  const Parameters& params_;
+  DynamicsFormulation formulation_;
+  FrictionLaw law_;
+  FrictionSolver solver_;
+  Evaluation eval_;
+  Vector6 previous_magnitudes_ = Vector6::Zero();
+  Vector6 step_signs_ = Vector6::Zero();
+  bool signs_changed_in_step_ = false;
+  long evaluations_ = 0;
+  long iterations_ = 0;
+  int max_iterations_ = 0;
+};
+
+// Fills a sample from the state and the evaluation at that state.
+void FillSample(const Parameters& p, double t, const State& y, const Evaluation& e, SampleValues* out);
+
+}  // namespace swingplate

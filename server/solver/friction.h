@@ -1,0 +1,71 @@
+// FrictionSolver: the implicit friction system of eqs 11-14 at one state.
+//
+// With the reactions affine in the torques, (N_j, T_j) = F_j(M) = f0_j + G_j M
+// (dynamics.h), the friction law eq 11 reads
+//   M_j = s_j (r_j |F_j(M)| + M_j0),   s_j = sgn(thetadot_j),
+// six equations in six unknowns (the signs are fixed by the state's
+// velocities). Two methods:
+//   * fixed point (the paper): M[s+1] = f(M[s]) until max|M[s+1] - M[s]| <= tol;
+//   * Newton on R(M) = M - f(M) with the exact Jacobian I - df/dM.
+// Locking diagnosis (MODEL.md "Friction"): the map f is a contraction in the
+// max norm with constant kappa = max_j r_j |s_j| sum_l |G_j[:, l]|_1 (an upper
+// bound). kappa < 1 proves a unique solution. Otherwise a converged solution
+// with det(I - df/dM) <= 0 proves there is a second one (several solutions), and
+// an iteration that fails with kappa >= 1 is reported as locking (no solution);
+// failure with kappa < 1 is non-convergence.
+//
+// Thread safety: a FrictionSolver holds only options; Solve is const and
+// allocation-free.
+#pragma once
+
+#include "solver/dynamics.h"
+#include "solver/scenario.h"
+
+namespace swingplate {
+
+enum class FrictionOutcome { kConverged, kNotConverged, kLocking };
+
+struct FrictionSolution {
+  Vector6 torques = Vector6::Zero();  // M_j [N m], signed as eq 11
+  Vector12 forces = Vector12::Zero(); // N_j, T_j at the solution
+  int iterations = 0;
+  double last_correction = 0.0;       // max |M change| of the last iteration
+  double contraction_bound = 0.0;     // kappa
+  FrictionOutcome outcome = FrictionOutcome::kConverged;
+};
+
+struct FrictionLaw {
+  Vector6 radius;  // r_j
+  Vector6 torque;  // M_j0
+  static FrictionLaw FromParameters(const Parameters& p);
+};
+
+// sgn(thetadot_j) in {-1, 0, +1}.
+Vector6 FrictionSigns(const Vector6& theta_rate);
+
+class FrictionSolver {
+ public:
+  FrictionSolver(FrictionLaw law, FrictionMethod method, double tolerance, int max_iterations)
+      : law_(law), method_(method), tolerance_(tolerance), max_iterations_(max_iterations) {}
+
+  // `start` is the first iterate M[0] (the paper uses M_j0; the run loop
+  // warm-starts from the previous solution).
+  void Solve(const AffineLoads& loads, const Vector6& signs, const Vector6& start, FrictionSolution* out) const;
+
+  // f(M): the right-hand side of eq 11 for given torques.
+  Vector6 Map(const AffineLoads& loads, const Vector6& signs, const Vector6& torques) const;
+
+ private:
+  double ContractionBound(const AffineLoads& loads, const Vector6& signs) const;
+  void SolveFixedPoint(const AffineLoads& loads, const Vector6& signs, FrictionSolution* out) const;
+  void SolveNewton(const AffineLoads& loads, const Vector6& signs, FrictionSolution* out) const;
+  // df/dM at M (6x6).
+  Eigen::Matrix<double, 6, 6> MapJacobian(const AffineLoads& loads, const Vector6& signs, const Vector12& forces) const;
+
+  FrictionLaw law_;
+  FrictionMethod method_;
+  double tolerance_;
+  int max_iterations_;
+};
+
+}  // namespace swingplate

@@ -1,0 +1,93 @@
+#include "solver/kinematics.h"
+
+#include <cmath>
+
+namespace swingplate {
+namespace {
+
+inline Vector2 Rot90(const Vector2& v) { return Vector2(-v.y(), v.x()); }
+
+}  // namespace
+
+Vector2 GroundHinge(const Parameters& p, int link) {
+  switch (link) {
+    case 0: return Vector2(0.0, 0.0);
+    case 1: return Vector2(0.0, p.b1);
+    default: return Vector2(0.0, p.b1 + p.b2);
+  }
+}
+
+void EvaluateKinematics(const Parameters& p, const Eigen::Vector3d& q, const Eigen::Vector3d& qdot,
+                        Kinematics* k, bool compute_angles) {
+  const double phi1 = q[0], L1 = q[1], phi7 = q[2];
+  const double phi1d = qdot[0], L1d = qdot[1], phi7d = qdot[2];
+  const double c1 = std::cos(phi1), s1 = std::sin(phi1);
+  const double c7 = std::cos(phi7), s7 = std::sin(phi7);
+  const Vector2 u1(c1, s1), w1(-s1, c1);
+  k->e = Vector2(-s7, c7);
+  k->n = Vector2(c7, s7);
+
+  // O2 = L1 u1: dO2/dq = [L1 w1, u1, 0]; Jdot qdot = 2 L1d phi1d w1 - L1 phi1d^2 u1.
+  const Vector2 o2 = L1 * u1;
+  const Vector2 o2_acc_bias = 2.0 * L1d * phi1d * w1 - L1 * phi1d * phi1d * u1;
+  const Vector2 o2_vel = L1 * phi1d * w1 + L1d * u1;
+
+  LinkKinematics& k1 = k->links[0];
+  k1.u = u1;
+  k1.w = w1;
+  k1.length = L1;
+  k1.angle = phi1;
+  k1.length_rate = L1d;
+  k1.angle_rate = phi1d;
+  k1.d_length = RowVector3(0.0, 1.0, 0.0);
+  k1.d_angle = RowVector3(1.0, 0.0, 0.0);
+  k1.length_acc_bias = 0.0;
+  k1.angle_acc_bias = 0.0;
+  k->plate_hinges[0] = o2;
+
+  // Links 2, 3: r = O2 + a e - O_ground with a = b1 or b1 + b2 (eqs 1-4).
+  // dr/dq = [L1 w1, u1, -a n]; Jdot qdot = o2_acc_bias - a phi7d^2 e.
+  for (int i = 1; i < 3; ++i) {
+    const double a = (i == 1) ? p.b1 : p.b1 + p.b2;
+    const Vector2 hinge = o2 + a * k->e;
+    k->plate_hinges[i] = hinge;
+    const Vector2 r = hinge - GroundHinge(p, i);
+    const Vector2 rdot = o2_vel - a * phi7d * k->n;
+    const Vector2 r_acc_bias = o2_acc_bias - a * phi7d * phi7d * k->e;
+    LinkKinematics& lk = k->links[static_cast<size_t>(i)];
+    lk.length = r.norm();
+    lk.u = r / lk.length;
+    lk.w = Rot90(lk.u);
+    lk.angle = compute_angles ? std::atan2(r.y(), r.x()) : 0.0;
+    lk.length_rate = lk.u.dot(rdot);
+    lk.angle_rate = lk.w.dot(rdot) / lk.length;
+    // Columns of dr/dq projected on u and w.
+    const double uw1 = lk.u.dot(w1), uu1 = lk.u.dot(u1), un = lk.u.dot(k->n);
+    const double ww1 = lk.w.dot(w1), wu1 = lk.w.dot(u1), wn = lk.w.dot(k->n);
+    lk.d_length = RowVector3(L1 * uw1, uu1, -a * un);
+    lk.d_angle = RowVector3(L1 * ww1, wu1, -a * wn) / lk.length;
+    // r = L u: rddot = (Lddot - L phid^2) u + (L phiddot + 2 Ld phid) w.
+    lk.length_acc_bias = lk.u.dot(r_acc_bias) + lk.length * lk.angle_rate * lk.angle_rate;
+    lk.angle_acc_bias = (lk.w.dot(r_acc_bias) - 2.0 * lk.length_rate * lk.angle_rate) / lk.length;
+  }
+
+  // S4 = O2 + b3 e + b4 n (eqs 5, 7): dS4/dphi7 = -b3 n + b4 e.
+  const Vector2 d_s4_dphi7 = -p.b3 * k->n + p.b4 * k->e;
+  k->plate_com = o2 + p.b3 * k->e + p.b4 * k->n;
+  k->plate_com_jacobian.col(0) = L1 * w1;
+  k->plate_com_jacobian.col(1) = u1;
+  k->plate_com_jacobian.col(2) = d_s4_dphi7;
+  k->plate_com_velocity = o2_vel + phi7d * d_s4_dphi7;
+  k->plate_com_acc_bias = o2_acc_bias - phi7d * phi7d * (p.b3 * k->e + p.b4 * k->n);
+
+  const double phi3d = k->links[1].angle_rate, phi5d = k->links[2].angle_rate;
+  k->theta_rate << phi1d, phi1d - phi7d, phi3d, phi3d - phi7d, phi5d, phi5d - phi7d;
+  if (compute_angles) {
+    const double phi3 = k->links[1].angle, phi5 = k->links[2].angle;
+    k->theta << phi1, phi1 - phi7, phi3, phi3 - phi7, phi5, phi5 - phi7;
+  } else {
+    k->theta.setZero();
+  }
+}
+
+}  // namespace swingplate

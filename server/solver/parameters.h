@@ -1,0 +1,81 @@
+// Parameters: the physical model of the swinging plate (MODEL.md, paper
+// section 4), fully resolved: one value per link and per hinge, SI units,
+// angles in radians.
+//
+// Geometry (x vertically DOWN, y horizontal): ground hinges O1 = (0, 0),
+// O3 = (0, b1), O5 = (0, b1 + b2); plate hinges O2, O4, O6 collinear on the
+// plate with O2O4 = b1, O4O6 = b2; the plate's mass centre S4 lies b3 along the
+// plate and b4 normal to it from O2.
+//
+// Presets: kAsPrinted is the paper's section 4 exactly (J_k = 0.4167 kg m^2);
+// kPaperReproduction uses J_k = 0.714 kg m^2 so that the equivalent inertia is
+// the stated Je = 3005.892 kg m^2 (MODEL.md reading 2). The preset's initial
+// condition rule (springs starting Dl short, reading 3) lives in scenario.h.
+//
+// Thread safety: plain values.
+#pragma once
+
+#include <array>
+#include <string>
+#include <string_view>
+
+#include "solver/status.h"
+
+namespace swingplate {
+
+// One connecting member k = 1, 2, 3: a rigid body turning about its ground
+// hinge, ending in a massless spring-dashpot (eq 12).
+struct LinkParameters {
+  double mass = 5.0;               // m_k [kg]
+  double inertia = 0.4167;         // J_k, centroidal [kg m^2]
+  double length = 1.0;             // l_k, natural length [m]
+  double com_distance = 0.5;       // d_k, ground hinge to mass centre [m]
+  double stiffness = 5e8;          // c_k [N/m]
+  double viscosity = 0.0;          // beta_k [N s/m]
+};
+
+// One hinge j = 1..6 (O1..O6): friction law eq 11.
+struct HingeParameters {
+  double friction_radius = 0.025;  // r_j [m]
+  double friction_torque = 0.0;    // M_j0 [N m], >= 0
+};
+
+struct Parameters {
+  std::array<LinkParameters, 3> links;
+  double plate_mass = 3000.0;      // m4 [kg]
+  double plate_inertia = 1250.0;   // J4 [kg m^2]
+  double b1 = 1.0;                 // O1O3 = O2O4 [m]
+  double b2 = 1.0;                 // O3O5 = O4O6 [m]
+  double b3 = 1.0;                 // along the plate, O2 to S4 [m]
+  double b4 = 0.5;                 // normal to the plate, O2 to S4 [m]
+  double gravity = 9.81;           // g [m/s^2] (reading 1: 9.81, not 9.80665)
+  std::array<HingeParameters, 6> hinges;
+
+  // sum_k (J_k + m_k d_k^2) + m4 l1^2: the pendulum's equivalent inertia Je.
+  double EquivalentInertia() const;
+};
+
+enum class Preset { kAsPrinted, kPaperReproduction };
+
+// "as_printed" | "paper_reproduction"; the empty name means kAsPrinted.
+Result<Preset> ParsePreset(std::string_view name);
+std::string_view PresetName(Preset preset);
+
+// Section 4 values with Dl = Db = 0, c = 5e8 N/m, D = 0.1, r = 0.025 m, M0 = 0.
+Parameters PresetParameters(Preset preset);
+
+// The paper's damping factor for three identical members (section 4):
+// D = 3 beta / (2 sqrt(3 c m4))  <=>  beta = 2 D sqrt(3 c m4) / 3.
+double ViscosityFromDampingFactor(double damping_factor, double stiffness, double plate_mass);
+double DampingFactorFromViscosity(double viscosity, double stiffness, double plate_mass);
+
+// Design variants of section 4: link 2 is Dl longer (l2 += Dl); the middle
+// member is shifted by Db (b1 -= Db, b2 += Db).
+void ApplyDesignVariant(Parameters* p, double delta_l, double delta_b);
+
+// Rejects non-finite, non-positive and geometrically impossible values. The
+// field names are the scenario API's paths (proto/swingplate/v1/scenario.proto)
+// so that an error points at what the user typed.
+Status ValidateParameters(const Parameters& p);
+
+}  // namespace swingplate

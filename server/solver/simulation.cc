@@ -1,0 +1,290 @@
+#include "solver/simulation.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "solver/equations_of_motion.h"
+#include "solver/equilibrium.h"
+#include "solver/integrators.h"
+#include "solver/member_force_analysis.h"
+
+namespace swingplate {
+
+std::string_view RunStatusName(RunStatus s) {
+  switch (s) {
+    case RunStatus::kOk: return "ok";
+    case RunStatus::kFrictionLocking: return "friction_locking";
+    case RunStatus::kNonConvergence: return "non_convergence";
+    case RunStatus::kInvalid: return "invalid";
+    case RunStatus::kCancelled: return "cancelled";
+    case RunStatus::kTimeLimit: return "time_limit";
+  }
+  return "unknown";
+}
+
+Result<InitialState> ComputeInitialState(const Scenario& s) {
+  if (Status st = ValidateScenario(s); !st.ok()) return st;
+  InitialState init;
+  const InitialCondition& ic = s.initial;
+  if (ic.kind == InitialCondition::Kind::kExplicit) {
+    init.position = ic.position;
+    init.equilibrium_position = ic.position;
+  } else {
+    Result<StaticEquilibrium> eq = SolveStaticEquilibrium(s.parameters, ic.phi1_0);
+    if (!eq.ok()) return eq.status();
+    init.equilibrium_position = Eigen::Vector3d(ic.phi1_0, eq->l1, eq->phi7);
+    init.holding_force = eq->force;
+    init.equilibrium_residual = eq->residual;
+    init.iterations = eq->iterations;
+    // Reading 3 (paper-reproduction preset): l1_offset = -Dl.
+    init.position = init.equilibrium_position + Eigen::Vector3d(0.0, ic.l1_offset, ic.phi7_offset);
+  }
+  init.velocity = ic.velocity;
+  return init;
+}
+
+namespace {
+
+// Collects the per-sample values the summary needs, within the measured
+// interval. Buffers are reserved once per run.
+class SummaryRecorder {
+ public:
+  explicit SummaryRecorder(size_t expected_samples) {
+    for (auto* v : {&time_, &phi1_}) v->reserve(expected_samples);
+    for (auto& v : member_) v.reserve(expected_samples);
+    flip_.reserve(expected_samples);
+  }
+
+  // `flip`: the step that produced this sample saw a friction sign change in
+  // one of its stages.
+  void Add(const SampleValues& s, bool flip) {
+    if (time_.empty()) {
+      for (int c = kForceChannelFirst; c <= kForceChannelLast; ++c) {
+        ForceStatistics& f = forces_[static_cast<size_t>(c - kForceChannelFirst)];
+        f.min = f.max = s[c];
+        f.time_of_min = f.time_of_max = s[kTime];
+      }
+    }
+    for (int c = kForceChannelFirst; c <= kForceChannelLast; ++c) {
+      ForceStatistics& f = forces_[static_cast<size_t>(c - kForceChannelFirst)];
+      if (s[c] < f.min) { f.min = s[c]; f.time_of_min = s[kTime]; }
+      if (s[c] > f.max) { f.max = s[c]; f.time_of_max = s[kTime]; }
+      f.end = s[c];
+    }
+    max_phi1_dot_ = std::max(max_phi1_dot_, std::abs(s[kPhi1Dot]));
+    time_.push_back(s[kTime]);
+    phi1_.push_back(s[kPhi1]);
+    member_[0].push_back(s[kN2]);
+    member_[1].push_back(s[kN4]);
+    member_[2].push_back(s[kN6]);
+    flip_.push_back(flip ? 1 : 0);
+  }
+
+  void Finish(Summary* out) const {
+    out->forces = forces_;
+    out->max_phi1_dot = max_phi1_dot_;
+    // Reading 4: the end value is the last sample before the first step, in
+    // the second half of the interval, whose stages saw a friction sign flip.
+    size_t end = time_.size();
+    for (size_t i = time_.size() / 2; i < time_.size(); ++i) {
+      if (flip_[i]) {
+        end = i;
+        break;
+      }
+    }
+    for (size_t m = 0; m < 3; ++m) out->members[m] = AnalyzeMemberForce(time_, phi1_, member_[m], end);
+  }
+
+ private:
+  std::array<ForceStatistics, kForceChannelLast - kForceChannelFirst + 1> forces_{};
+  double max_phi1_dot_ = 0.0;
+  std::vector<double> time_, phi1_;
+  std::array<std::vector<double>, 3> member_;
+  std::vector<char> flip_;
+};
+
+RunStatus StatusOf(FrictionOutcome o) {
+  return o == FrictionOutcome::kLocking ? RunStatus::kFrictionLocking : RunStatus::kNonConvergence;
+}
+
+std::string DescribeFailure(FrictionOutcome o, const FrictionSolution& f, double t) {
+  std::string what = o == FrictionOutcome::kLocking
+                         ? "kinetic friction locking: the friction system (eqs 11-14) has no unique solution"
+                         : "friction iteration did not converge";
+  return what + " at t = " + std::to_string(t) + " s after " + std::to_string(f.iterations) +
+         " iterations (last correction " + std::to_string(f.last_correction) + " N m, contraction bound " +
+         std::to_string(f.contraction_bound) + ")";
+}
+
+}  // namespace
+
+Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  Result<InitialState> initial = ComputeInitialState(scenario);
+  if (!initial.ok() && initial.status().code() == StatusCode::kInvalidArgument) return initial.status();
+  Summary summary;
+  if (!initial.ok()) {
+    summary.status = RunStatus::kNonConvergence;
+    summary.message = initial.status().message();
+    return summary;
+  }
+  summary.initial = *initial;
+
+  const Parameters& p = scenario.parameters;
+  const SolverOptions& opt = scenario.solver;
+  const StopCondition& stop = scenario.stop;
+  const bool adaptive = opt.integrator == IntegratorKind::kDormandPrince45;
+  const double t_limit = stop.kind == StopCondition::Kind::kFinalTime ? stop.final_time : stop.max_time;
+  const int reversals_wanted = stop.kind == StopCondition::Kind::kFirstSemicycle ? 1
+                               : stop.kind == StopCondition::Kind::kSemicycles   ? stop.semicycles
+                                                                                  : std::numeric_limits<int>::max();
+  const double nominal_step = adaptive ? std::min(opt.step, opt.max_step) : opt.step;
+  SummaryRecorder recorder(static_cast<size_t>(std::min(t_limit / (adaptive ? opt.max_step : opt.step), 4.0e6)) + 4);
+
+  EquationsOfMotion eom(p, opt);
+  FrictionOutcome failure = FrictionOutcome::kConverged;
+  auto f = [&](const State& y, State* dydt, bool sample_point) {
+    failure = eom.Evaluate(y, dydt, sample_point);
+    return failure == FrictionOutcome::kConverged;
+  };
+
+  State y = State::Zero();
+  y.head<3>() = summary.initial.position;
+  y.segment<3>(3) = summary.initial.velocity;
+  State k1;
+  double t = 0.0;
+  long n = 0;
+  SampleValues sample{};
+  const auto fail = [&](double when) {
+    summary.status = StatusOf(failure);
+    summary.message = DescribeFailure(failure, eom.last().friction, when);
+    summary.failure_time = when;
+    if (sink) {
+      sink->OnEvent({failure == FrictionOutcome::kLocking ? Event::Kind::kFrictionLocking : Event::Kind::kNonConvergence,
+                     when, n, 0, 0.0});
+    }
+  };
+
+  if (!f(y, &k1, true)) {
+    fail(0.0);
+  } else {
+    FillSample(p, t, y, eom.last(), &sample);
+    if (sink) sink->OnSample(0, sample);
+    const double energy0 = sample[kEnergyBalance];
+    double max_energy_error = 0.0;
+    // Direction of the swing: towards the bottom, or as the initial velocity says.
+    double direction = summary.initial.velocity[0] != 0.0 ? (summary.initial.velocity[0] > 0 ? 1.0 : -1.0)
+                       : (y[0] < 0 ? 1.0 : -1.0);
+    const double phi1_start = y[0];
+    int reversals = 0;
+    Vector6 signs = eom.last().signs;
+    double h = nominal_step;
+    State y_next, k_next;
+    while (true) {
+      if (sink && sink->ShouldStop()) {
+        summary.status = RunStatus::kCancelled;
+        summary.message = "cancelled at t = " + std::to_string(t) + " s";
+        summary.failure_time = t;
+        break;
+      }
+      if (t >= t_limit - 1e-12 * nominal_step) {
+        if (stop.kind != StopCondition::Kind::kFinalTime) {
+          summary.status = RunStatus::kTimeLimit;
+          summary.message = "the stop condition was not reached before max_time_s = " + std::to_string(t_limit) + " s";
+          summary.failure_time = t;
+        }
+        break;
+      }
+      double step = std::min(h, t_limit - t);
+      bool ok = false;
+      eom.BeginStep();
+      if (!adaptive) {
+        ok = RungeKutta4Step(f, step, y, k1, &y_next, &k_next);
+      } else {
+        while (true) {
+          double err = 0.0;
+          ok = DormandPrinceStep(f, step, y, k1, opt.relative_tolerance, opt.absolute_tolerance, &y_next, &k_next, &err);
+          const double factor = ok ? std::clamp(0.9 * std::pow(std::max(err, 1e-10), -0.2), 0.2, 5.0) : 0.25;
+          if (ok && err <= 1.0) {
+            h = std::min(step * factor, opt.max_step);
+            break;
+          }
+          ++summary.stats.rejected_steps;
+          step *= ok ? std::min(factor, 0.9) : 0.25;
+          if (step < opt.min_step) break;
+        }
+      }
+      if (!ok) {
+        if (adaptive && failure == FrictionOutcome::kConverged) {
+          summary.status = RunStatus::kNonConvergence;
+          summary.message = "adaptive step size fell below min_step at t = " + std::to_string(t) + " s";
+          summary.failure_time = t;
+        } else {
+          fail(t);
+        }
+        break;
+      }
+      const double phi1dot_prev = y[3], phi1_prev = y[0], phi1ddot_prev = k1[3];
+      const SampleValues previous = sample;
+      y = y_next;
+      k1 = k_next;
+      t += step;
+      ++n;
+      FillSample(p, t, y, eom.last(), &sample);
+      if (sink) sink->OnSample(n, sample);
+      max_energy_error = std::max(max_energy_error, std::abs(sample[kEnergyBalance] - energy0));
+      const Vector6& new_signs = eom.last().signs;
+      if (sink) {
+        for (int j = 0; j < 6; ++j)
+          if (new_signs[j] != signs[j]) sink->OnEvent({Event::Kind::kFrictionSignChange, t, n, j + 1, new_signs[j]});
+      }
+
+      // End of a semicycle: phi1dot leaves the swing direction.
+      const bool reversal = phi1dot_prev * direction > 0 && y[3] * direction <= 0;
+      if (reversal) {
+        const QuinticHermite hermite{step, phi1_prev, phi1dot_prev, phi1ddot_prev, y[0], y[3], k1[3]};
+        const double theta = y[3] == 0.0 ? 1.0 : hermite.RateRoot();
+        const double t_end = t - step + theta * step;
+        const double phi1_end = hermite.Value(theta);
+        summary.semicycle_end_times.push_back(t_end);
+        summary.semicycle_end_phi1.push_back(phi1_end);
+        if (sink) sink->OnEvent({Event::Kind::kSemicycleEnd, t_end, n, 0, phi1_end});
+        if (reversals == 0) {
+          summary.semicycle_complete = true;
+          summary.tau = t_end;
+          summary.tau_last_step = previous[kTime];
+          summary.phi1_tau = phi1_end;
+          summary.phi1_last_step = previous[kPhi1];
+          summary.delta_phi1 = 100.0 * (std::abs(phi1_start) - std::abs(phi1_end)) / std::abs(phi1_start);
+          // Reading 5: stopping on the starting side = the plate stopped
+          // before reaching the bottom (kinetic friction locking).
+          if (phi1_start != 0.0 && phi1_end * phi1_start >= 0.0 && summary.initial.velocity.isZero()) {
+            summary.status = RunStatus::kFrictionLocking;
+            summary.message = "kinetic friction locking: the plate stopped at phi1 = " +
+                              std::to_string(phi1_end * 180.0 / 3.14159265358979323846) +
+                              " deg before reaching the bottom";
+            summary.failure_time = t_end;
+          }
+        }
+        ++reversals;
+        direction = -direction;
+        if (reversals >= reversals_wanted || summary.status != RunStatus::kOk) break;
+      }
+      recorder.Add(sample, eom.SignsChangedInStep());
+      signs = new_signs;
+    }
+    summary.stats.energy_balance_error = max_energy_error;
+  }
+  recorder.Finish(&summary);
+  summary.stats.steps = n;
+  summary.stats.final_time = t;
+  summary.stats.evaluations = eom.evaluations();
+  summary.stats.friction_iterations = eom.iterations();
+  summary.stats.max_friction_iterations = eom.max_iterations();
+  summary.stats.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return summary;
+}
+
+}  // namespace swingplate

@@ -1,0 +1,6 @@
+include(GoogleTest)
+foreach(suite solver convert service client python deploy)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
+    add_subdirectory(${suite})
+  endif()
+endforeach()

@@ -12,21 +12,50 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SWINGPLATE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SWINGPLATE_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
+# The solver alone (Eigen only): no protobuf, gRPC, SQLite or CLI11 needed.
+option(SWINGPLATE_SOLVER_ONLY "Build only the solver library, its tests and benchmarks" OFF)
+
+# The solver's hot loop (dense 12x6 products, eq 14) profits from AVX2/FMA.
+# Default: x86-64-v3 when the configuring machine runs it; -DSWINGPLATE_ARCH=
+# (empty) builds for baseline x86-64 (e.g. for images that run elsewhere).
+if(NOT DEFINED SWINGPLATE_ARCH)
+  include(CheckCXXSourceRuns)
+  set(CMAKE_REQUIRED_FLAGS -march=x86-64-v3)
+  check_cxx_source_runs("#include <immintrin.h>
+    int main() { __m256d a = _mm256_set1_pd(1.0); a = _mm256_fmadd_pd(a, a, a); return _mm256_cvtsd_f64(a) == 2.0 ? 0 : 1; }"
+    SWINGPLATE_HOST_HAS_X86_64_V3)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(SWINGPLATE_HOST_HAS_X86_64_V3)
+    set(SWINGPLATE_ARCH x86-64-v3)
+  else()
+    set(SWINGPLATE_ARCH "")
+  endif()
+endif()
+set(SWINGPLATE_ARCH "${SWINGPLATE_ARCH}" CACHE STRING "-march for the solver (empty: compiler default)")
+if(SWINGPLATE_ARCH)
+  add_compile_options(-march=${SWINGPLATE_ARCH})
+endif()
+message(STATUS "swingplate: -march=${SWINGPLATE_ARCH}")
 
 # Warnings for the project's own code only (generated protobuf code and system
 # headers are compiled without them).
 set(SWINGPLATE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(Protobuf REQUIRED)            # CMake's FindProtobuf (Debian ships no config)
-find_package(gRPC CONFIG REQUIRED)         # /usr/lib/x86_64-linux-gnu/cmake/grpc
-find_package(SQLite3 REQUIRED)
-find_package(CLI11 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
-
-add_subdirectory(proto)
-add_subdirectory(server)
-add_subdirectory(client)
+if(SWINGPLATE_SOLVER_ONLY)
+  add_subdirectory(server/solver)
+  add_subdirectory(server/reproduction)
+  add_subdirectory(server/tools/reproduce)
+else()
+  find_package(Protobuf REQUIRED)            # CMake's FindProtobuf (Debian ships no config)
+  find_package(gRPC CONFIG REQUIRED)         # /usr/lib/x86_64-linux-gnu/cmake/grpc
+  find_package(SQLite3 REQUIRED)
+  find_package(CLI11 CONFIG REQUIRED)
+  add_subdirectory(proto)
+  add_subdirectory(server)
+  add_subdirectory(client)
+endif()
 
 if(SWINGPLATE_BUILD_TESTS)
   find_package(GTest REQUIRED)

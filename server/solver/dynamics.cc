@@ -1,6 +1,5 @@
 #include "solver/dynamics.h"
 
-#include <Eigen/Cholesky>
 #include <Eigen/LU>
 
 namespace swingplate {
@@ -61,10 +60,19 @@ Eigen::Vector3d GeneralizedForces(const Parameters& p, const Kinematics& k) {
 void LagrangeLoads(const Parameters& p, const Kinematics& k, AffineLoads* out) {
   const Eigen::Matrix3d a = MassMatrix(p, k);
   const Eigen::Vector3d f = GeneralizedForces(p, k);
-  const Eigen::LLT<Eigen::Matrix3d> llt(a);
+  // A is 3x3 symmetric positive definite and well conditioned (its scale is
+  // set by m4 and J4); the closed-form inverse is exact to round-off and far
+  // cheaper than a general factorization with six right-hand sides.
+  const Eigen::Matrix3d a_inv = a.inverse();
   // qddot = A^-1 (F - Jtheta^T M)   (eqs 9, 10, 13)
-  out->qddot0 = llt.solve(f);
-  out->qddot_gain = -llt.solve(HingeAngleJacobian(k).transpose());
+  out->qddot0.noalias() = a_inv * f;
+  // Columns of Jtheta^T are dphi_k^T and dphi_k^T - e3 (eq 10), so
+  // Lambda = -A^-1 Jtheta^T needs three products, not six.
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector3d col = -(a_inv * k.links[static_cast<size_t>(i)].d_angle.transpose());
+    out->qddot_gain.col(2 * i) = col;
+    out->qddot_gain.col(2 * i + 1) = col + a_inv.col(2);
+  }
 
   const Eigen::Vector3d n = MemberForces(p, k);
   for (int i = 0; i < 3; ++i) {

@@ -1,6 +1,7 @@
 #include "solver/friction.h"
 
 #include <cmath>
+#include <limits>
 
 #include <Eigen/LU>
 
@@ -22,21 +23,20 @@ Vector6 FrictionSigns(const Vector6& theta_rate) {
 }
 
 Vector6 FrictionSolver::Map(const AffineLoads& loads, const Vector6& signs, const Vector6& torques) const {
-  const Vector12 f = loads.force0 + loads.force_gain * torques;
-  Vector6 m;
-  for (int j = 0; j < 6; ++j) {
-    const double magnitude = std::sqrt(f[2 * j] * f[2 * j] + f[2 * j + 1] * f[2 * j + 1]);
-    m[j] = signs[j] * (law_.radius[j] * magnitude + law_.torque[j]);  // eq 11
-  }
-  return m;
+  Vector12 f = loads.force0;
+  f.noalias() += loads.force_gain * torques;
+  const Vector12 squares = f.cwiseAbs2();
+  Vector6 magnitude;
+  for (int j = 0; j < 6; ++j) magnitude[j] = std::sqrt(squares[2 * j] + squares[2 * j + 1]);
+  return signs.cwiseProduct(law_.radius.cwiseProduct(magnitude) + law_.torque);  // eq 11
 }
 
 double FrictionSolver::ContractionBound(const AffineLoads& loads, const Vector6& signs) const {
+  // Row sums of |G| as one (vectorized) product with a vector of ones.
+  const Vector12 row_sums = loads.force_gain.cwiseAbs() * Vector6::Ones();
   double kappa = 0.0;
   for (int j = 0; j < 6; ++j) {
-    if (signs[j] == 0.0 || law_.radius[j] == 0.0) continue;
-    const double row_sum = loads.force_gain.row(2 * j).cwiseAbs().sum() + loads.force_gain.row(2 * j + 1).cwiseAbs().sum();
-    kappa = std::max(kappa, law_.radius[j] * row_sum);
+    kappa = std::max(kappa, std::abs(signs[j]) * law_.radius[j] * (row_sums[2 * j] + row_sums[2 * j + 1]));
   }
   return kappa;
 }
@@ -80,6 +80,11 @@ void FrictionSolver::Solve(const AffineLoads& loads, const Vector6& signs, const
 
 void FrictionSolver::SolveFixedPoint(const AffineLoads& loads, const Vector6& signs, FrictionSolution* out) const {
   Vector6 m = out->torques;
+  const double kappa = out->contraction_bound;
+  // Largest correction that still proves the error of the new iterate <= tol.
+  const double accept = kappa < 1.0 ? std::max(tolerance_, tolerance_ * (1.0 - kappa) / std::max(kappa, 1e-300))
+                                    : tolerance_;
+  const double round_off = 8.0 * std::numeric_limits<double>::epsilon();
   for (int it = 1; it <= max_iterations_; ++it) {
     const Vector6 next = Map(loads, signs, m);
     const double change = (next - m).cwiseAbs().maxCoeff();
@@ -87,7 +92,7 @@ void FrictionSolver::SolveFixedPoint(const AffineLoads& loads, const Vector6& si
     out->iterations = it;
     out->last_correction = change;
     if (!std::isfinite(change)) break;
-    if (change <= tolerance_) {
+    if (change <= std::max(accept, round_off * m.cwiseAbs().maxCoeff())) {
       out->torques = m;
       out->forces = loads.force0 + loads.force_gain * m;
       out->outcome = FrictionOutcome::kConverged;
@@ -114,7 +119,9 @@ void FrictionSolver::SolveNewton(const AffineLoads& loads, const Vector6& signs,
     out->iterations = it;
     out->last_correction = change;
     if (!std::isfinite(change)) break;
-    if (change <= tolerance_) {
+    // Newton's step is the error estimate; a tolerance below round-off of the
+    // torques themselves cannot be met, so that is accepted too.
+    if (change <= std::max(tolerance_, 8.0 * std::numeric_limits<double>::epsilon() * m.cwiseAbs().maxCoeff())) {
       out->torques = m;
       out->forces = loads.force0 + loads.force_gain * m;
       out->outcome = FrictionOutcome::kConverged;

@@ -179,6 +179,12 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
                        : (y[0] < 0 ? 1.0 : -1.0);
     const double phi1_start = y[0];
     int reversals = 0;
+    // Sticking (MODEL.md reading 5): with Coulomb friction a plate that comes
+    // to rest does not reverse cleanly; phi1dot creeps near zero while the
+    // friction signs chatter between RK stages. A creep below 1 % of the
+    // swing's peak rate, with sign flips, held for 50 ms, is a stop.
+    double peak_rate = 0.0;
+    double creep_time = 0.0;
     Vector6 signs = eom.last().signs;
     double h = nominal_step;
     State y_next, k_next;
@@ -242,6 +248,25 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
       }
 
       // End of a semicycle: phi1dot leaves the swing direction.
+      peak_rate = std::max(peak_rate, std::abs(y[3]));
+      const bool creeping = std::abs(y[3]) < 0.01 * peak_rate && eom.SignsChangedInStep();
+      creep_time = creeping ? creep_time + step : (std::abs(y[3]) < 0.01 * peak_rate ? creep_time : 0.0);
+      if (creep_time >= 0.05) {
+        const bool before_bottom = phi1_start != 0.0 && y[0] * phi1_start > 0.0;
+        summary.status = RunStatus::kFrictionLocking;
+        summary.message = std::string("kinetic friction locking: the plate sticks at phi1 = ") +
+                          std::to_string(y[0] * 180.0 / 3.14159265358979323846) + " deg" +
+                          (before_bottom ? " before reaching the bottom" : "") + " (phi1dot creeps at " +
+                          std::to_string(y[3]) + " rad/s while the friction signs chatter)";
+        summary.failure_time = t;
+        if (reversals == 0) {
+          summary.phi1_tau = summary.phi1_last_step = y[0];
+          summary.tau = summary.tau_last_step = t;
+          summary.delta_phi1 = 100.0 * (std::abs(phi1_start) - std::abs(y[0])) / std::abs(phi1_start);
+        }
+        if (sink) sink->OnEvent({Event::Kind::kFrictionLocking, t, n, 0, y[0]});
+        break;
+      }
       const bool reversal = phi1dot_prev * direction > 0 && y[3] * direction <= 0;
       if (reversal) {
         const QuinticHermite hermite{step, phi1_prev, phi1dot_prev, phi1ddot_prev, y[0], y[3], k1[3]};

@@ -1,0 +1,20 @@
+# Solver tests: physics checks of the pure C++ library (no gRPC).
+add_executable(solver_test
+  kinematics_test.cc
+  dynamics_test.cc
+  friction_test.cc
+  energy_test.cc
+  equilibrium_test.cc
+  member_force_analysis_test.cc
+  simulation_test.cc
+  paper_reproduction_test.cc
+)
+target_link_libraries(solver_test PRIVATE swingplate_solver GTest::gtest_main)
+target_compile_options(solver_test PRIVATE ${SWINGPLATE_WARNINGS})
+gtest_discover_tests(solver_test DISCOVERY_TIMEOUT 60)
+
+# Allocation counting replaces the global operator new: its own binary.
+add_executable(solver_allocation_test allocation_test.cc)
+target_link_libraries(solver_allocation_test PRIVATE swingplate_solver GTest::gtest_main)
+target_compile_options(solver_allocation_test PRIVATE ${SWINGPLATE_WARNINGS})
+gtest_discover_tests(solver_allocation_test DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,59 @@
+// Scenarios and random states shared by the solver tests.
+#pragma once
+
+#include <random>
+
+#include "solver/parameters.h"
+#include "solver/scenario.h"
+
+namespace swingplate::testing {
+
+inline constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+// The paper's section 4 setting: c, Dl, Db, D, r, M0 as given.
+inline Scenario PaperScenario(Preset preset, double c, double dl, double db, double damping = 0.1,
+                              double r = 0.025, double m0 = 0.0) {
+  Scenario s;
+  s.parameters = PresetParameters(preset);
+  for (LinkParameters& l : s.parameters.links) {
+    l.stiffness = c;
+    l.viscosity = ViscosityFromDampingFactor(damping, c, s.parameters.plate_mass);
+  }
+  for (HingeParameters& h : s.parameters.hinges) {
+    h.friction_radius = r;
+    h.friction_torque = m0;
+  }
+  ApplyDesignVariant(&s.parameters, dl, db);
+  if (preset == Preset::kPaperReproduction) s.initial.l1_offset = -dl;  // reading 3
+  return s;
+}
+
+// A generic, asymmetric model: unequal links, offsets, per-hinge friction.
+inline Parameters AsymmetricParameters() {
+  Parameters p = PresetParameters(Preset::kAsPrinted);
+  p.links[0] = {4.0, 0.3, 0.98, 0.45, 2e8, 3e4};
+  p.links[1] = {6.0, 0.5, 1.03, 0.55, 3e8, 5e4};
+  p.links[2] = {5.5, 0.45, 1.01, 0.4, 1e8, 1e4};
+  p.b1 = 0.8;
+  p.b2 = 1.3;
+  p.b3 = 0.7;
+  p.b4 = 0.35;
+  for (int j = 0; j < 6; ++j) p.hinges[static_cast<size_t>(j)] = {0.02 + 0.005 * j, 10.0 * j};
+  return p;
+}
+
+// A state near the working range: q = (phi1, L1, phi7), qdot.
+struct RandomState {
+  Eigen::Vector3d q, qdot, qddot;
+};
+
+inline RandomState MakeRandomState(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  RandomState s;
+  s.q = Eigen::Vector3d(0.6 * u(rng), 1.0 + 1e-3 * u(rng), 0.05 * u(rng));
+  s.qdot = Eigen::Vector3d(1.5 * u(rng), 0.05 * u(rng), 0.3 * u(rng));
+  s.qddot = Eigen::Vector3d(3.0 * u(rng), 5.0 * u(rng), 2.0 * u(rng));
+  return s;
+}
+
+}  // namespace swingplate::testing

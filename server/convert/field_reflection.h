@@ -25,6 +25,10 @@ using FieldChain = std::vector<const google::protobuf::FieldDescriptor*>;
 
 bool IsNumericField(const google::protobuf::FieldDescriptor& field);
 
+// "\"text\"" for error messages. (Built by appending: g++ 12 reports a false
+// -Wrestrict for `"\"" + std::string(...)`.)
+std::string Quoted(std::string_view text);
+
 // Resolves `path` in `type`. InvalidArgument(field_name_for_errors, rule) when a
 // segment is unknown, repeated, or the leaf is not a numeric scalar.
 Result<FieldChain> ResolveNumericPath(const google::protobuf::Descriptor& type, std::string_view path,

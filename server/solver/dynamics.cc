@@ -68,41 +68,52 @@ void LagrangeLoads(const Parameters& p, const Kinematics& k, AffineLoads* out) {
   out->qddot0.noalias() = a_inv * f;
   // Columns of Jtheta^T are dphi_k^T and dphi_k^T - e3 (eq 10), so
   // Lambda = -A^-1 Jtheta^T needs three products, not six.
+  Eigen::Matrix3d d_angle;  // rows dphi_k/dq
+  for (int i = 0; i < 3; ++i) d_angle.row(i) = k.links[static_cast<size_t>(i)].d_angle;
+  const Eigen::Matrix3d lambda3 = -(a_inv * d_angle.transpose());
   for (int i = 0; i < 3; ++i) {
-    const Eigen::Vector3d col = -(a_inv * k.links[static_cast<size_t>(i)].d_angle.transpose());
-    out->qddot_gain.col(2 * i) = col;
-    out->qddot_gain.col(2 * i + 1) = col + a_inv.col(2);
+    out->qddot_gain.col(2 * i) = lambda3.col(i);
+    out->qddot_gain.col(2 * i + 1) = lambda3.col(i) + a_inv.col(2);
   }
+  // Influence of M on the link angular accelerations: phiddot_k = phidd0_k + P_k M.
+  const Eigen::Matrix<double, 3, 6> phidd_gain = d_angle * out->qddot_gain;
+  const Eigen::Vector3d phidd0 = d_angle * out->qddot0;
 
+  // Each link's moment balance about its ground hinge (eq 14 via the link's
+  // equilibrium):  io phiddot = -m g d sin(phi) + L T_2k - M_{2k-1} - M_{2k},
+  // and its force balance  m a_S = F_ground + N u + T w + m g ex. Every force
+  // row is (coefficient) * P_k plus direct +-1/L terms in M_{2k-1}, M_{2k}:
+  // G = S P + E with S 12x3 (one entry per row).
+  Eigen::Matrix<double, 12, 3> s_matrix = Eigen::Matrix<double, 12, 3>::Zero();
   const Eigen::Vector3d n = MemberForces(p, k);
   for (int i = 0; i < 3; ++i) {
     const LinkParameters& l = p.links[static_cast<size_t>(i)];
     const LinkKinematics& lk = k.links[static_cast<size_t>(i)];
-    const double io = HingeInertia(l);
-    // phiddot_k = dphi_k qddot + bias, affine in M.
-    const double phidd0 = lk.d_angle.dot(out->qddot0) + lk.angle_acc_bias;
-    const Eigen::Matrix<double, 1, 6> phidd_gain = lk.d_angle * out->qddot_gain;
-    // Moment about the ground hinge (eq 14 via link equilibrium):
-    // io phiddot = -m g d sin(phi) + L T_2k - M_{2k-1} - M_{2k}.
     const int jg = 2 * i + 1, jp = 2 * i + 2;  // ground and plate hinge numbers
-    const double t0 = (io * phidd0 + l.mass * p.gravity * l.com_distance * lk.u.y()) / lk.length;
-    Eigen::Matrix<double, 1, 6> t_gain = io * phidd_gain;
-    t_gain[jg - 1] += 1.0;
-    t_gain[jp - 1] += 1.0;
-    t_gain /= lk.length;
-    out->force0[ForceIndexN(jp)] = n[i];
-    out->force_gain.row(ForceIndexN(jp)).setZero();
-    out->force0[ForceIndexT(jp)] = t0;
-    out->force_gain.row(ForceIndexT(jp)) = t_gain;
-    // Force balance: m a_S = F_ground + F_plate + m g ex, F_plate = N u + T w.
-    const double md = l.mass * l.com_distance;
-    const Vector2 fg0 = md * (phidd0 * lk.w - lk.angle_rate * lk.angle_rate * lk.u) - n[i] * lk.u - t0 * lk.w -
+    const double io = HingeInertia(l), md = l.mass * l.com_distance, inv_l = 1.0 / lk.length;
+    const double c_t = io * inv_l;
+    s_matrix(ForceIndexT(jp), i) = c_t;
+    s_matrix(ForceIndexT(jg), i) = lk.w.x() * (md - c_t);
+    s_matrix(ForceIndexN(jg), i) = lk.w.y() * (md - c_t);
+    const double phidd = phidd0[i] + lk.angle_acc_bias;
+    const double t0 = (io * phidd + l.mass * p.gravity * l.com_distance * lk.u.y()) * inv_l;
+    const Vector2 fg0 = md * (phidd * lk.w - lk.angle_rate * lk.angle_rate * lk.u) - n[i] * lk.u - t0 * lk.w -
                         Vector2(l.mass * p.gravity, 0.0);
-    const Eigen::Matrix<double, 1, 6> fg_gain_w = md * phidd_gain - t_gain;  // along w
+    out->force0[ForceIndexN(jp)] = n[i];
+    out->force0[ForceIndexT(jp)] = t0;
     out->force0[ForceIndexN(jg)] = fg0.y();
     out->force0[ForceIndexT(jg)] = fg0.x();
-    out->force_gain.row(ForceIndexN(jg)) = lk.w.y() * fg_gain_w;
-    out->force_gain.row(ForceIndexT(jg)) = lk.w.x() * fg_gain_w;
+  }
+  out->force_gain.noalias() = s_matrix * phidd_gain;
+  for (int i = 0; i < 3; ++i) {
+    const LinkKinematics& lk = k.links[static_cast<size_t>(i)];
+    const int jg = 2 * i + 1, jp = 2 * i + 2;
+    const double inv_l = 1.0 / lk.length;
+    for (int col : {jg - 1, jp - 1}) {
+      out->force_gain(ForceIndexT(jp), col) += inv_l;
+      out->force_gain(ForceIndexT(jg), col) -= lk.w.x() * inv_l;
+      out->force_gain(ForceIndexN(jg), col) -= lk.w.y() * inv_l;
+    }
   }
 }
 

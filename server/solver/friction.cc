@@ -79,22 +79,32 @@ void FrictionSolver::Solve(const AffineLoads& loads, const Vector6& signs, const
 }
 
 void FrictionSolver::SolveFixedPoint(const AffineLoads& loads, const Vector6& signs, FrictionSolution* out) const {
-  Vector6 m = out->torques;
   const double kappa = out->contraction_bound;
   // Largest correction that still proves the error of the new iterate <= tol.
   const double accept = kappa < 1.0 ? std::max(tolerance_, tolerance_ * (1.0 - kappa) / std::max(kappa, 1e-300))
                                     : tolerance_;
   const double round_off = 8.0 * std::numeric_limits<double>::epsilon();
+  const Vector6 scale = signs.cwiseProduct(law_.radius);
+  const Vector6 offset = signs.cwiseProduct(law_.torque);
+  Vector6 m = out->torques;
+  Vector12 f;
   for (int it = 1; it <= max_iterations_; ++it) {
-    const Vector6 next = Map(loads, signs, m);
-    const double change = (next - m).cwiseAbs().maxCoeff();
-    m = next;
+    f = loads.force0;
+    f.noalias() += loads.force_gain * m;  // eq 14
+    double change = 0.0, largest = 0.0;
+    for (int j = 0; j < 6; ++j) {
+      const double next = scale[j] * std::sqrt(f[2 * j] * f[2 * j] + f[2 * j + 1] * f[2 * j + 1]) + offset[j];  // eq 11
+      change = std::max(change, std::abs(next - m[j]));
+      largest = std::max(largest, std::abs(next));
+      m[j] = next;
+    }
     out->iterations = it;
     out->last_correction = change;
     if (!std::isfinite(change)) break;
-    if (change <= std::max(accept, round_off * m.cwiseAbs().maxCoeff())) {
+    if (change <= std::max(accept, round_off * largest)) {
       out->torques = m;
-      out->forces = loads.force0 + loads.force_gain * m;
+      out->forces = loads.force0;
+      out->forces.noalias() += loads.force_gain * m;
       out->outcome = FrictionOutcome::kConverged;
       return;
     }

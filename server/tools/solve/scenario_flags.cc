@@ -1,0 +1,112 @@
+#include "tools/solve/scenario_flags.h"
+
+#include <charconv>
+#include <fstream>
+#include <sstream>
+#include <string_view>
+
+#include "convert/field_paths.h"
+#include "convert/scenario_conversion.h"
+
+namespace swingplate::solve {
+namespace {
+
+std::optional<double> ParseNumber(std::string_view text) {
+  double value = 0.0;
+  const char* end = text.data() + text.size();
+  auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr != end || text.empty()) return std::nullopt;
+  return value;
+}
+
+Result<v1::Scenario> ReadScenarioFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Status::InvalidArgument("--scenario", "cannot open \"" + path + "\"");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) return Status::InvalidArgument("--scenario", "cannot read \"" + path + "\"");
+  return convert::ScenarioFromJson(text.str());
+}
+
+// first_semicycle | semicycles:N | time:T
+Status ApplyStop(const std::string& spec, v1::Scenario* message) {
+  const std::string_view s(spec);
+  const size_t colon = s.find(':');
+  const std::string_view kind = s.substr(0, colon);
+  const std::optional<double> value =
+      colon == std::string_view::npos ? std::nullopt : ParseNumber(s.substr(colon + 1));
+  v1::StopCondition& stop = *message->mutable_stop();
+  if (kind == "first_semicycle" && colon == std::string_view::npos) {
+    stop.set_kind(v1::STOP_FIRST_SEMICYCLE);
+    return Status::Ok();
+  }
+  if (kind == "semicycles" && value) {
+    stop.set_kind(v1::STOP_SEMICYCLES);
+    return convert::SetScenarioNumber(message, "stop.semicycles", *value, "--stop");
+  }
+  if (kind == "time" && value) {
+    stop.set_kind(v1::STOP_FINAL_TIME);
+    return convert::SetScenarioNumber(message, "stop.final_time_s", *value, "--stop");
+  }
+  return Status::InvalidArgument("--stop", "expected first_semicycle, semicycles:N or time:T, got \"" + spec + "\"");
+}
+
+}  // namespace
+
+Result<v1::Scenario> BuildScenarioMessage(const ScenarioFlags& flags) {
+  v1::Scenario message;
+  if (!flags.scenario_file.empty()) {
+    Result<v1::Scenario> file = ReadScenarioFile(flags.scenario_file);
+    if (!file.ok()) return file.status();
+    message = std::move(file).value();
+  }
+  if (flags.preset) message.set_preset(*flags.preset);
+  if (flags.label) message.set_label(*flags.label);
+
+  // An explicit initial state keeps its kind: --phi1-deg then sets its phi1.
+  const char* phi1_path =
+      message.initial().has_explicit_state() ? "initial.explicit_state.phi1_deg" : "initial.equilibrium.phi1_deg";
+  const std::pair<const std::optional<double>*, const char*> named[] = {
+      {&flags.stiffness, "stiffness"}, {&flags.damping, "damping"}, {&flags.viscosity, "viscosity"},
+      {&flags.dl, "dl"},               {&flags.db, "db"},           {&flags.r, "r"},
+      {&flags.m0, "m0"},               {&flags.phi1_deg, phi1_path}, {&flags.step, "step"},
+  };
+  for (const auto& [value, path] : named) {
+    if (!value->has_value()) continue;
+    if (Status s = convert::SetScenarioNumber(&message, path, **value, path); !s.ok()) return s;
+  }
+
+  if (flags.method) {
+    if (*flags.method == "fixed_point") {
+      message.mutable_solver()->set_friction_method(v1::FRICTION_METHOD_FIXED_POINT);
+    } else if (*flags.method == "newton") {
+      message.mutable_solver()->set_friction_method(v1::FRICTION_METHOD_NEWTON);
+    } else {
+      return Status::InvalidArgument("--method", "expected fixed_point or newton");
+    }
+  }
+  if (flags.integrator) {
+    if (*flags.integrator == "rk4") {
+      message.mutable_solver()->set_integrator(v1::INTEGRATOR_RK4);
+    } else if (*flags.integrator == "dp45") {
+      message.mutable_solver()->set_integrator(v1::INTEGRATOR_DORMAND_PRINCE_45);
+    } else {
+      return Status::InvalidArgument("--integrator", "expected rk4 or dp45");
+    }
+  }
+  if (flags.stop) {
+    if (Status s = ApplyStop(*flags.stop, &message); !s.ok()) return s;
+  }
+
+  for (const std::string& assignment : flags.sets) {
+    const size_t eq = assignment.find('=');
+    const std::optional<double> value =
+        eq == std::string::npos ? std::nullopt : ParseNumber(std::string_view(assignment).substr(eq + 1));
+    if (!value) return Status::InvalidArgument("--set", "expected path=number, got \"" + assignment + "\"");
+    const std::string path = assignment.substr(0, eq);
+    if (Status s = convert::SetScenarioNumber(&message, path, *value, path); !s.ok()) return s;
+  }
+  return message;
+}
+
+}  // namespace swingplate::solve

@@ -25,6 +25,12 @@ std::string Quote(const std::string& s) {
   return out + "\"";
 }
 
+// A difference printed to 3 significant digits, exactly 0 when it is round-off.
+std::string Difference(double computed, double paper) {
+  const double d = computed - paper;
+  return Number(std::abs(d) <= 1e-12 * std::max(1.0, std::abs(paper)) ? 0.0 : d, 3);
+}
+
 const char* PresetKey(int p) { return p == 0 ? "paper_reproduction" : "as_printed"; }
 
 std::string Verdict(const FigureRow& r, int p) {
@@ -65,7 +71,7 @@ std::string ToJson(const Reproduction& r) {
       << ", \"paper\": " << Number(row.paper, 9) << ", \"tolerance\": " << Number(row.tolerance);
     for (int p = 0; p < kPresets; ++p) {
       o << ", \"" << PresetKey(p) << "\": {\"computed\": " << Number(row.computed[p], 9)
-        << ", \"difference\": " << Number(row.computed[p] - row.paper, 4) << ", \"verdict\": " << Quote(Verdict(row, p))
+        << ", \"difference\": " << Difference(row.computed[p], row.paper) << ", \"verdict\": " << Quote(Verdict(row, p))
         << "}";
     }
     o << ", \"note\": " << Quote(row.note) << "}";
@@ -88,7 +94,7 @@ std::string ToMarkdown(const Reproduction& r) {
     const std::string unit = row.unit.empty() ? "" : " " + row.unit;
     o << "| " << row.item << " | " << row.quantity << " | " << row.condition << " | " << Number(row.paper, 7) << unit;
     for (int p = 0; p < kPresets; ++p)
-      o << " | " << Number(row.computed[p], 7) << " | " << Number(row.computed[p] - row.paper, 3);
+      o << " | " << Number(row.computed[p], 7) << " | " << Difference(row.computed[p], row.paper);
     o << " | ";
     if (row.tolerance > 0) {
       o << "±" << Number(row.tolerance, 3) << ": " << Verdict(row, 0) << " / " << Verdict(row, 1);

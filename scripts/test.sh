@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Installs what is needed (apt-get), builds (Release, -j2) and runs every test:
+# the GoogleTest suites, the CLI tests and the pytest suite, all through ctest.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+bash scripts/build.sh
+ctest --test-dir "${BUILD_DIR:-build}" --output-on-failure -j2 --timeout 900

@@ -9,6 +9,7 @@ add_library(swingplate_solver STATIC
   kinematics.cc
   member_force_analysis.cc
   parameters.cc
+  sample_selection.cc
   scenario.cc
   simulation.cc
   status.cc

@@ -6,6 +6,7 @@ add_executable(solver_test
   energy_test.cc
   equilibrium_test.cc
   member_force_analysis_test.cc
+  sample_selection_test.cc
   simulation_test.cc
   paper_reproduction_test.cc
 )
@@ -18,3 +19,8 @@ add_executable(solver_allocation_test allocation_test.cc)
 target_link_libraries(solver_allocation_test PRIVATE swingplate_solver GTest::gtest_main)
 target_compile_options(solver_allocation_test PRIVATE ${SWINGPLATE_WARNINGS})
 gtest_discover_tests(solver_allocation_test DISCOVERY_TIMEOUT 60)
+
+# The reproduce tool end to end (paper figures within MODEL.md's agreement).
+add_test(NAME reproduce_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_tool_test.py
+         $<TARGET_FILE:swingplate-reproduce>)
+set_tests_properties(reproduce_tool PROPERTIES TIMEOUT 300)

@@ -36,7 +36,9 @@ double FrictionSolver::ContractionBound(const AffineLoads& loads, const Vector6&
   const Vector12 row_sums = loads.force_gain.cwiseAbs() * Vector6::Ones();
   double kappa = 0.0;
   for (int j = 0; j < 6; ++j) {
-    kappa = std::max(kappa, std::abs(signs[j]) * law_.radius[j] * (row_sums[2 * j] + row_sums[2 * j + 1]));
+    // |f_j(M) - f_j(M')| <= r_j |G_j (M - M')|_2 <= r_j |(sum|G_Nj|, sum|G_Tj|)|_2 |M - M'|_inf
+    kappa = std::max(kappa, std::abs(signs[j]) * law_.radius[j] *
+                                std::sqrt(row_sums[2 * j] * row_sums[2 * j] + row_sums[2 * j + 1] * row_sums[2 * j + 1]));
   }
   return kappa;
 }

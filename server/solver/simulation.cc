@@ -145,8 +145,10 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
 
   EquationsOfMotion eom(p, opt);
   FrictionOutcome failure = FrictionOutcome::kConverged;
+  // The link angles phi3, phi5 (atan2) are only needed for delivered samples.
+  const bool angles = sink != nullptr;
   auto f = [&](const State& y, State* dydt, bool sample_point) {
-    failure = eom.Evaluate(y, dydt, sample_point);
+    failure = eom.Evaluate(y, dydt, sample_point && angles);
     return failure == FrictionOutcome::kConverged;
   };
 

@@ -1,4 +1,4 @@
-set(_parts solver service client)
+set(_parts solver service client deploy)
 if(SWINGPLATE_SOLVER_ONLY)
   set(_parts solver)
 endif()

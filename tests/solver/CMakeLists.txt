@@ -10,7 +10,7 @@ add_executable(solver_test
   simulation_test.cc
   paper_reproduction_test.cc
 )
-target_link_libraries(solver_test PRIVATE swingplate_solver GTest::gtest_main)
+target_link_libraries(solver_test PRIVATE swingplate_solver swingplate_reproduction GTest::gtest_main)
 target_compile_options(solver_test PRIVATE ${SWINGPLATE_WARNINGS})
 gtest_discover_tests(solver_test DISCOVERY_TIMEOUT 60)
 

@@ -4,29 +4,16 @@
 #include <random>
 
 #include "solver/parameters.h"
+#include "reproduction/paper_figures.h"
 #include "solver/scenario.h"
 
 namespace swingplate::testing {
 
 inline constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-// The paper's section 4 setting: c, Dl, Db, D, r, M0 as given.
-inline Scenario PaperScenario(Preset preset, double c, double dl, double db, double damping = 0.1,
-                              double r = 0.025, double m0 = 0.0) {
-  Scenario s;
-  s.parameters = PresetParameters(preset);
-  for (LinkParameters& l : s.parameters.links) {
-    l.stiffness = c;
-    l.viscosity = ViscosityFromDampingFactor(damping, c, s.parameters.plate_mass);
-  }
-  for (HingeParameters& h : s.parameters.hinges) {
-    h.friction_radius = r;
-    h.friction_torque = m0;
-  }
-  ApplyDesignVariant(&s.parameters, dl, db);
-  if (preset == Preset::kPaperReproduction) s.initial.l1_offset = -dl;  // reading 3
-  return s;
-}
+// The paper's section 4 setting: c, Dl, Db, D, r, M0 as given (the same
+// scenarios the reproduce tool runs).
+using reproduction::PaperScenario;
 
 // A generic, asymmetric model: unequal links, offsets, per-hinge friction.
 inline Parameters AsymmetricParameters() {

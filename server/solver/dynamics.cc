@@ -81,39 +81,33 @@ void LagrangeLoads(const Parameters& p, const Kinematics& k, AffineLoads* out) {
 
   // Each link's moment balance about its ground hinge (eq 14 via the link's
   // equilibrium):  io phiddot = -m g d sin(phi) + L T_2k - M_{2k-1} - M_{2k},
-  // and its force balance  m a_S = F_ground + N u + T w + m g ex. Every force
-  // row is (coefficient) * P_k plus direct +-1/L terms in M_{2k-1}, M_{2k}:
-  // G = S P + E with S 12x3 (one entry per row).
-  Eigen::Matrix<double, 12, 3> s_matrix = Eigen::Matrix<double, 12, 3>::Zero();
+  // and its force balance  m a_S = F_ground + N u + T w + m g ex.
+  // In the force layout link k owns the four rows (N_g, T_g, N_p, T_p) of its
+  // ground and plate hinges, and every column of G restricted to them is
+  //   coef_k * P_k[col]  (+ e_k for the link's own two torques),
+  // with coef_k = (w_y (md - io/L), w_x (md - io/L), 0, io/L) and
+  // e_k = (-w_y, -w_x, 0, 1) / L: four-wide products, no dense 12x3x6 one.
   const Eigen::Vector3d n = MemberForces(p, k);
+  Eigen::Vector4d coef[3], direct[3];
   for (int i = 0; i < 3; ++i) {
     const LinkParameters& l = p.links[static_cast<size_t>(i)];
     const LinkKinematics& lk = k.links[static_cast<size_t>(i)];
-    const int jg = 2 * i + 1, jp = 2 * i + 2;  // ground and plate hinge numbers
     const double io = HingeInertia(l), md = l.mass * l.com_distance, inv_l = 1.0 / lk.length;
     const double c_t = io * inv_l;
-    s_matrix(ForceIndexT(jp), i) = c_t;
-    s_matrix(ForceIndexT(jg), i) = lk.w.x() * (md - c_t);
-    s_matrix(ForceIndexN(jg), i) = lk.w.y() * (md - c_t);
+    coef[i] = Eigen::Vector4d(lk.w.y() * (md - c_t), lk.w.x() * (md - c_t), 0.0, c_t);
+    direct[i] = Eigen::Vector4d(-lk.w.y(), -lk.w.x(), 0.0, 1.0) * inv_l;
     const double phidd = phidd0[i] + lk.angle_acc_bias;
     const double t0 = (io * phidd + l.mass * p.gravity * l.com_distance * lk.u.y()) * inv_l;
     const Vector2 fg0 = md * (phidd * lk.w - lk.angle_rate * lk.angle_rate * lk.u) - n[i] * lk.u - t0 * lk.w -
                         Vector2(l.mass * p.gravity, 0.0);
-    out->force0[ForceIndexN(jp)] = n[i];
-    out->force0[ForceIndexT(jp)] = t0;
-    out->force0[ForceIndexN(jg)] = fg0.y();
-    out->force0[ForceIndexT(jg)] = fg0.x();
+    out->force0.segment<4>(4 * i) = Eigen::Vector4d(fg0.y(), fg0.x(), n[i], t0);
   }
-  out->force_gain.noalias() = s_matrix * phidd_gain;
+  for (int col = 0; col < 6; ++col) {
+    for (int i = 0; i < 3; ++i) out->force_gain.block<4, 1>(4 * i, col) = coef[i] * phidd_gain(i, col);
+  }
   for (int i = 0; i < 3; ++i) {
-    const LinkKinematics& lk = k.links[static_cast<size_t>(i)];
-    const int jg = 2 * i + 1, jp = 2 * i + 2;
-    const double inv_l = 1.0 / lk.length;
-    for (int col : {jg - 1, jp - 1}) {
-      out->force_gain(ForceIndexT(jp), col) += inv_l;
-      out->force_gain(ForceIndexT(jg), col) -= lk.w.x() * inv_l;
-      out->force_gain(ForceIndexN(jg), col) -= lk.w.y() * inv_l;
-    }
+    out->force_gain.block<4, 1>(4 * i, 2 * i) += direct[i];
+    out->force_gain.block<4, 1>(4 * i, 2 * i + 1) += direct[i];
   }
 }
 

@@ -91,8 +91,10 @@ void FrictionSolver::SolveFixedPoint(const AffineLoads& loads, const Vector6& si
   Vector6 m = out->torques;
   Vector12 f;
   for (int it = 1; it <= max_iterations_; ++it) {
+    // eq 14 as six AXPYs on contiguous columns (vectorizes; a row-wise
+    // product on the column-major G would not).
     f = loads.force0;
-    f.noalias() += loads.force_gain * m;  // eq 14
+    for (int c = 0; c < 6; ++c) f += loads.force_gain.col(c) * m[c];
     double change = 0.0, largest = 0.0;
     for (int j = 0; j < 6; ++j) {
       const double next = scale[j] * std::sqrt(f[2 * j] * f[2 * j] + f[2 * j + 1] * f[2 * j + 1]) + offset[j];  // eq 11
@@ -106,7 +108,7 @@ void FrictionSolver::SolveFixedPoint(const AffineLoads& loads, const Vector6& si
     if (change <= std::max(accept, round_off * largest)) {
       out->torques = m;
       out->forces = loads.force0;
-      out->forces.noalias() += loads.force_gain * m;
+      for (int c = 0; c < 6; ++c) out->forces += loads.force_gain.col(c) * m[c];
       out->outcome = FrictionOutcome::kConverged;
       return;
     }

@@ -1,0 +1,106 @@
+#include "channel_factory.h"
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace swingplate::cli {
+namespace {
+
+CliResult<std::string> ReadPem(const std::string& path, const char* what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return InputError(std::string("cannot read the ") + what + " file '" + path + "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Every unary method of the API and of grpc.health.v1 (streams are resumed by
+// the commands themselves, with resume_from_sample / from_index).
+constexpr const char* kUnaryMethods[][2] = {
+    {"swingplate.v1.SimulationService", "Evaluate"},
+    {"swingplate.v1.SimulationService", "GetModelInfo"},
+    {"swingplate.v1.JobService", "SubmitJob"},
+    {"swingplate.v1.JobService", "GetJob"},
+    {"swingplate.v1.JobService", "CancelJob"},
+    {"swingplate.v1.JobService", "ListJobs"},
+    {"swingplate.v1.JobService", "GetJobResults"},
+    {"grpc.health.v1.Health", "Check"},
+};
+
+}  // namespace
+
+std::string ServiceConfigJson(const ConnectionOptions& options) {
+  std::ostringstream json;
+  json << R"({"loadBalancingConfig":[{")" << options.load_balancing << R"(":{}}])";
+  const int attempts = std::clamp(options.max_attempts, 1, 5);
+  if (attempts > 1) {
+    json << R"(,"methodConfig":[{"name":[)";
+    bool first = true;
+    for (const auto& method : kUnaryMethods) {
+      json << (first ? "" : ",") << R"({"service":")" << method[0] << R"(","method":")" << method[1]
+           << R"("})";
+      first = false;
+    }
+    json << R"(],"retryPolicy":{"maxAttempts":)" << attempts
+         << R"(,"initialBackoff":"0.2s","maxBackoff":"2s","backoffMultiplier":2,)"
+         << R"("retryableStatusCodes":["UNAVAILABLE"]}}])";
+  }
+  json << "}";
+  return json.str();
+}
+
+CliResult<std::shared_ptr<grpc::Channel>> CreateChannel(const ConnectionOptions& options) {
+  if (options.target.empty()) return UsageError("--target must not be empty");
+  if (options.load_balancing != "round_robin" && options.load_balancing != "pick_first") {
+    return UsageError("--lb must be round_robin or pick_first, not '" + options.load_balancing + "'");
+  }
+  grpc::ChannelArguments args;
+  args.SetServiceConfigJSON(ServiceConfigJson(options));
+  // Sweep points may carry histories; the server enforces its own message limit.
+  args.SetMaxReceiveMessageSize(std::numeric_limits<int>::max());
+  std::shared_ptr<grpc::ChannelCredentials> credentials;
+  const bool tls = options.tls || !options.ca_cert_file.empty() || !options.cert_file.empty();
+  if (tls) {
+    grpc::SslCredentialsOptions ssl;
+    if (!options.ca_cert_file.empty()) {
+      auto roots = ReadPem(options.ca_cert_file, "CA certificate");
+      if (!roots.ok()) return roots.error();
+      ssl.pem_root_certs = *roots;
+    }
+    if (options.cert_file.empty() != options.key_file.empty()) {
+      return UsageError("--cert and --key must be given together");
+    }
+    if (!options.cert_file.empty()) {
+      auto cert = ReadPem(options.cert_file, "client certificate");
+      if (!cert.ok()) return cert.error();
+      auto key = ReadPem(options.key_file, "client key");
+      if (!key.ok()) return key.error();
+      ssl.pem_cert_chain = *cert;
+      ssl.pem_private_key = *key;
+    }
+    if (!options.tls_server_name.empty()) {
+      args.SetSslTargetNameOverride(options.tls_server_name);
+    }
+    credentials = grpc::SslCredentials(ssl);
+  } else {
+    credentials = grpc::InsecureChannelCredentials();
+  }
+  return grpc::CreateCustomChannel(options.target, credentials, args);
+}
+
+bool WaitForServer(grpc::Channel& channel, double seconds) {
+  return channel.WaitForConnected(std::chrono::system_clock::now() +
+                                  std::chrono::milliseconds(static_cast<long long>(std::max(seconds, 0.0) * 1e3)));
+}
+
+void ApplyDeadline(grpc::ClientContext* context, const ConnectionOptions& options, double default_s) {
+  const double seconds = options.timeout_s > 0 ? options.timeout_s : default_s;
+  if (seconds <= 0) return;
+  context->set_deadline(std::chrono::system_clock::now() +
+                        std::chrono::microseconds(static_cast<long long>(seconds * 1e6)));
+}
+
+}  // namespace swingplate::cli

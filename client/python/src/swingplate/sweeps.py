@@ -1,0 +1,363 @@
+"""Sweeps: building a SweepSpec from Python values, splitting it into chunks
+and running the chunks as concurrent RunSweep calls.
+
+One RunSweep call runs on one server, so a sweep is split into chunks (each
+itself a SweepSpec covering a contiguous range of point indices) that a
+round-robin channel spreads over every replica; a chunk whose call fails with
+UNAVAILABLE is run again on whichever replica answers, and points already
+received are not reported twice. Point order is the server's: Cartesian with
+the last axis fastest, zip by position, or the explicit scenario list. A chunk
+fixes the leading axes to single values, slices one axis and keeps the later
+axes whole, so the server's point i of a chunk is point first_index + i.
+
+Thread safety: run_sweep blocks until the sweep ends; it calls `on_point`
+from its worker threads one at a time (under a lock).
+"""
+from __future__ import annotations
+
+import math
+import threading
+import time
+from concurrent.futures import FIRST_EXCEPTION, ThreadPoolExecutor, wait
+from fractions import Fraction
+from typing import Any, Callable, Iterable, Iterator, List, Mapping, NamedTuple, Optional, Sequence, Tuple, Union
+
+import grpc
+import numpy as np
+
+from swingplate.errors import ProtocolError, SwingplateError, from_rpc_error
+from swingplate.history import point_history
+from swingplate.scenarios import canonical_path, summary_value, to_message, to_scenario
+from swingplate.v1 import scenario_pb2, service_pb2
+
+
+class Spacing(NamedTuple):
+    kind: str  # "linear" or "log"
+    start: float
+    stop: float  # inclusive
+    count: int
+
+
+def linear(start: float, stop: float, count: int) -> Spacing:
+    """count values from start to stop inclusive, evenly spaced."""
+    return Spacing("linear", float(start), float(stop), int(count))
+
+
+def log(start: float, stop: float, count: int) -> Spacing:
+    """count values from start to stop inclusive, geometrically spaced (start, stop > 0)."""
+    return Spacing("log", float(start), float(stop), int(count))
+
+
+AxisValues = Union[Spacing, Sequence[float], np.ndarray, float]
+AxesLike = Union[Mapping[str, AxisValues], Sequence[Tuple[str, AxisValues]]]
+
+
+def make_axis(field: str, values: AxisValues) -> service_pb2.Axis:
+    axis = service_pb2.Axis(field=canonical_path(field))
+    if isinstance(values, Spacing):
+        target = axis.linear if values.kind == "linear" else axis.log
+        target.start, target.stop, target.count = values.start, values.stop, values.count
+    elif isinstance(values, (int, float)):
+        axis.list.values.append(float(values))
+    else:
+        axis.list.values.extend(float(v) for v in np.asarray(values, dtype=float).ravel())
+    return axis
+
+
+def build_spec(spec: Any = None, *, base: Any = None, axes: Optional[AxesLike] = None, zip: bool = False,
+               scenarios: Optional[Iterable[Any]] = None) -> service_pb2.SweepSpec:
+    """A SweepSpec from a message/dict, or from a base scenario and axes
+    ({"stiffness": linear(5e7, 6.5e8, 25), "dl": [-1e-4, 0, 1e-4]}), or an
+    explicit list of scenarios."""
+    message = to_message(spec, service_pb2.SweepSpec) if spec is not None else service_pb2.SweepSpec()
+    if base is not None:
+        message.base.MergeFrom(to_scenario(base))
+    if axes is not None:
+        items = axes.items() if isinstance(axes, Mapping) else axes
+        for field, values in items:
+            message.axes.append(make_axis(field, values))
+    if zip:
+        message.combination = service_pb2.COMBINATION_ZIP
+    if scenarios is not None:
+        for s in scenarios:
+            message.scenarios.append(to_scenario(s))
+    if not message.axes and not message.scenarios:
+        raise ValueError("a sweep needs axes or scenarios")
+    if message.axes and message.scenarios:
+        raise ValueError("a sweep has either axes or an explicit list of scenarios, not both")
+    return message
+
+
+def axis_values(axis: service_pb2.Axis) -> List[float]:
+    """The axis' values in order, computed as the server computes them (so a
+    chunk that sends a slice as a list runs bit for bit the same points)."""
+    kind = axis.WhichOneof("values")
+    if kind == "list":
+        return list(axis.list.values)
+    if kind is None:
+        raise ValueError(f"sweep axis {axis.field!r} has no values")
+    s = getattr(axis, kind)
+    values = []
+    span = s.stop - s.start
+    for i in range(s.count):
+        f = 0.0 if s.count == 1 else i / (s.count - 1)
+        values.append(s.start * (s.stop / s.start) ** f if kind == "log" else _fma(f, span, s.start))
+    if len(values) > 1:
+        values[-1] = s.stop  # inclusive, exactly
+    return values
+
+
+def _fma(a: float, b: float, c: float) -> float:
+    """a * b + c rounded once, as the server's (FMA-contracted) C++ computes
+    start + f * (stop - start); exact rational arithmetic, then one rounding."""
+    return float(Fraction(a) * Fraction(b) + Fraction(c))
+
+
+def _axis_size(axis: service_pb2.Axis) -> int:
+    kind = axis.WhichOneof("values")
+    if kind is None:
+        raise ValueError(f"sweep axis {axis.field!r} has no values")
+    return len(axis.list.values) if kind == "list" else getattr(axis, kind).count
+
+
+def _is_zip(spec: service_pb2.SweepSpec) -> bool:
+    return spec.combination == service_pb2.COMBINATION_ZIP
+
+
+def count_points(spec: service_pb2.SweepSpec) -> int:
+    if spec.scenarios:
+        return len(spec.scenarios)
+    sizes = [_axis_size(a) for a in spec.axes]
+    if not sizes:
+        raise ValueError("the sweep has neither axes nor scenarios")
+    if _is_zip(spec):
+        if len(set(sizes)) != 1:
+            raise ValueError(f"zipped axes must be equally long, got sizes {sizes}")
+        return sizes[0]
+    return math.prod(sizes)
+
+
+class Chunk(NamedTuple):
+    spec: service_pb2.SweepSpec
+    first_index: int
+    count: int
+
+
+def _list_axis(axis: service_pb2.Axis, values: List[float], begin: int, end: int) -> service_pb2.Axis:
+    out = service_pb2.Axis(field=axis.field)
+    out.list.values.extend(values[begin:end])
+    return out
+
+
+def split_sweep(spec: service_pb2.SweepSpec, max_points: int) -> List[Chunk]:
+    """Chunks of at most max_points points covering the sweep in order."""
+    total = count_points(spec)
+    max_points = max(1, int(max_points))
+    if total <= max_points:
+        return [Chunk(spec, 0, total)]
+    frame = service_pb2.SweepSpec()
+    frame.CopyFrom(spec)
+    del frame.axes[:]
+    del frame.scenarios[:]
+
+    def chunk(first: int, count: int, axes=(), scenarios=()) -> Chunk:
+        part = service_pb2.SweepSpec()
+        part.CopyFrom(frame)
+        part.axes.extend(axes)
+        part.scenarios.extend(scenarios)
+        return Chunk(part, first, count)
+
+    if spec.scenarios:
+        return [chunk(b, min(total, b + max_points) - b, scenarios=spec.scenarios[b:b + max_points])
+                for b in range(0, total, max_points)]
+    values = [axis_values(a) for a in spec.axes]
+    if _is_zip(spec):
+        return [chunk(b, min(total, b + max_points) - b,
+                      axes=[_list_axis(a, v, b, b + max_points) for a, v in zip(spec.axes, values)])
+                for b in range(0, total, max_points)]
+    # Cartesian: split at the first axis whose inner block fits into a chunk.
+    n = len(values)
+    inner = [1] * n
+    for a in range(n - 2, -1, -1):
+        inner[a] = inner[a + 1] * len(values[a + 1])
+    d = next(a for a in range(n) if inner[a] <= max_points)
+    per_chunk = max(1, max_points // inner[d])
+    outer = math.prod(len(v) for v in values[:d])
+    chunks = []
+    for o in range(outer):
+        lead, rest = [0] * d, o
+        for a in range(d - 1, -1, -1):
+            lead[a], rest = rest % len(values[a]), rest // len(values[a])
+        for b in range(0, len(values[d]), per_chunk):
+            e = min(len(values[d]), b + per_chunk)
+            axes = ([_list_axis(spec.axes[a], values[a], lead[a], lead[a] + 1) for a in range(d)]
+                    + [_list_axis(spec.axes[d], values[d], b, e)] + list(spec.axes[d + 1:]))
+            chunks.append(chunk((o * len(values[d]) + b) * inner[d], (e - b) * inner[d], axes=axes))
+    return chunks
+
+
+class Point:
+    """One sweep (or job) point: index, parameters {canonical field path:
+    value}, summary (Summary message), history ({channel: array} or None)."""
+
+    __slots__ = ("index", "parameters", "summary", "history")
+
+    def __init__(self, result: service_pb2.PointResult, index: Optional[int] = None):
+        self.index = result.index if index is None else index
+        self.parameters = {p.field: p.value for p in result.parameters}
+        self.summary = result.summary
+        self.history = point_history(result.history) if result.HasField("history") else None
+
+    def value(self, path: str) -> float:
+        """A summary value by path ("delta_phi1_percent", "members.N2.maximum_n")."""
+        return summary_value(self.summary, path)
+
+    def __repr__(self) -> str:
+        status = scenario_pb2.RunStatus.Name(self.summary.status)
+        return f"Point({self.index}, {self.parameters}, {status}, delta_phi1={self.summary.delta_phi1_percent:.4f} %)"
+
+
+class SweepResult(Sequence[Point]):
+    """The points of a sweep by index."""
+
+    def __init__(self, points: Iterable[Point]):
+        self.points = sorted(points, key=lambda p: p.index)
+
+    def __len__(self) -> int:
+        return len(self.points)
+
+    def __getitem__(self, i):  # type: ignore[override]
+        return self.points[i]
+
+    def __iter__(self) -> Iterator[Point]:
+        return iter(self.points)
+
+    @property
+    def fields(self) -> List[str]:
+        return list(self.points[0].parameters) if self.points else []
+
+    def parameter(self, field: str) -> np.ndarray:
+        """The values of an axis (path or alias) over the points."""
+        field = canonical_path(field)
+        return np.array([p.parameters.get(field, np.nan) for p in self.points])
+
+    def column(self, path: str) -> np.ndarray:
+        """A summary value over the points ("delta_phi1_percent", "members.N2.maximum_n")."""
+        return np.array([p.value(path) for p in self.points])
+
+    @property
+    def status(self) -> List[str]:
+        return [scenario_pb2.RunStatus.Name(p.summary.status) for p in self.points]
+
+    def __repr__(self) -> str:
+        return f"SweepResult({len(self.points)} points, fields={self.fields})"
+
+
+ProgressCallback = Callable[[int, int], None]
+
+
+def progress_reporter(progress: Union[bool, ProgressCallback, None], total: int, description: str = "sweep"):
+    """(update(done, total), close()) for progress=True (tqdm if installed,
+    else nothing), a callable(done, total), or None/False."""
+    if callable(progress):
+        return progress, lambda: None
+    if not progress:
+        return (lambda done, all_: None), (lambda: None)
+    try:
+        from tqdm.auto import tqdm
+    except ImportError:  # tqdm is optional
+        return (lambda done, all_: None), (lambda: None)
+    bar = tqdm(total=total, desc=description, unit="pt")
+
+    def update(done: int, all_: int) -> None:
+        bar.update(done - bar.n)
+
+    return update, bar.close
+
+
+def run_sweep(stub, spec: service_pb2.SweepSpec, *, history: Optional[service_pb2.HistoryOptions] = None,
+              chunk_size: Optional[int] = None, parallel: int = 4, max_attempts: int = 4,
+              timeout: Optional[float] = None, progress: Union[bool, ProgressCallback, None] = None,
+              on_point: Optional[Callable[[Point], None]] = None) -> SweepResult:
+    total = count_points(spec)
+    parallel = max(1, int(parallel))
+    if chunk_size is None:
+        chunk_size = max(1, -(-total // (4 * parallel)))
+    chunks = split_sweep(spec, chunk_size)
+    seen = [False] * total
+    points: List[Point] = []
+    lock = threading.Lock()
+    failed = threading.Event()
+    calls = set()
+    update, close = progress_reporter(progress, total)
+
+    def run_chunk(chunk: Chunk) -> None:
+        request = service_pb2.SweepRequest(sweep=chunk.spec)
+        if history is not None:
+            request.history.CopyFrom(history)
+        for attempt in range(1, max(1, max_attempts) + 1):
+            if failed.is_set():
+                return
+            call = stub.RunSweep(request, timeout=timeout)
+            with lock:
+                calls.add(call)
+            try:
+                for response in call:
+                    if response.WhichOneof("payload") != "point":
+                        continue
+                    index = chunk.first_index + response.point.index
+                    with lock:
+                        if index >= total or seen[index]:
+                            continue
+                        seen[index] = True
+                        point = Point(response.point, index)
+                        points.append(point)
+                        update(len(points), total)
+                        if on_point is not None:
+                            on_point(point)
+                with lock:
+                    missing = sum(1 for i in range(chunk.first_index, chunk.first_index + chunk.count)
+                                  if not seen[i])
+                if missing:
+                    raise ProtocolError(f"RunSweep ended without {missing} of its {chunk.count} points",
+                                        "RunSweep")
+                return
+            except grpc.RpcError as error:
+                if failed.is_set():
+                    return
+                if error.code() != grpc.StatusCode.UNAVAILABLE or attempt >= max_attempts:
+                    failure = from_rpc_error(error, "RunSweep")
+                    if len(chunks) > 1:  # the server numbers points within the call
+                        last = chunk.first_index + chunk.count - 1
+                        failure.message += f" [the call had sweep points {chunk.first_index}..{last}]"
+                    raise failure from None
+                time.sleep(min(0.2 * 2 ** (attempt - 1), 2.0))
+            finally:
+                with lock:
+                    calls.discard(call)
+
+    def stop_all() -> None:
+        failed.set()
+        with lock:
+            for call in list(calls):
+                call.cancel()
+
+    try:
+        with ThreadPoolExecutor(max_workers=min(parallel, len(chunks))) as pool:
+            futures = [pool.submit(run_chunk, c) for c in chunks]
+            try:
+                done, _ = wait(futures, return_when=FIRST_EXCEPTION)
+            except BaseException:  # KeyboardInterrupt: stop the server's work too
+                stop_all()
+                raise
+            errors = [f.exception() for f in done if f.exception() is not None]
+            if errors:
+                stop_all()
+                raise errors[0]
+    finally:
+        close()
+    return SweepResult(points)
+
+
+__all__ = ["Spacing", "linear", "log", "build_spec", "axis_values", "count_points", "split_sweep",
+           "Chunk", "Point", "SweepResult", "run_sweep", "SwingplateError"]

@@ -1,0 +1,103 @@
+# swingplate with Docker Compose (paths relative to this file; run from the
+# repository root with `-f docker/compose.yaml`).
+#
+#   docker compose -f docker/compose.yaml up -d server        one server on localhost:50051
+#   docker compose -f docker/compose.yaml --profile scale run --rm -T figure4 > figure4.csv
+#        three replicas (each with its own job database) and the Figure 4
+#        sweep spread over them by the client's round robin
+#
+# The replicas have fixed addresses on their own network so that the client's
+# target can list them (ipv4:A,B,C); they also share the network alias
+# "swingplate-replicas", which Docker's DNS resolves to all three, so
+# dns:///swingplate-replicas:50051 works as well (as with a Kubernetes
+# headless Service). Change SWINGPLATE_SUBNET (first three octets) if
+# 172.30.50.0/24 is taken on your machine.
+
+x-image: &image
+  image: swingplate:0.1.0
+  build:
+    context: ..
+    dockerfile: docker/Dockerfile
+  read_only: true          # as in Kubernetes: only the volumes are writable
+  tmpfs: [/tmp]
+
+x-server: &server
+  <<: *image
+  init: false              # the server is process 1 and handles SIGTERM itself
+  stop_signal: SIGTERM
+  # > drain delay + grace (the server exits as soon as its calls are done)
+  stop_grace_period: 30s
+  environment:
+    SWINGPLATE_GRACE_S: "20"
+    SWINGPLATE_DRAIN_DELAY_S: "2"
+    SWINGPLATE_LOG_LEVEL: info
+  restart: unless-stopped
+
+services:
+  server:
+    <<: *server
+    ports:
+      - "127.0.0.1:50051:50051"
+    volumes:
+      - swingplate-jobs:/var/lib/swingplate
+
+  replica-1:
+    <<: *server
+    profiles: [scale]
+    volumes:
+      - replica-1-jobs:/var/lib/swingplate
+    networks:
+      replicas:
+        ipv4_address: ${SWINGPLATE_SUBNET:-172.30.50}.11
+        aliases: [swingplate-replicas]
+
+  replica-2:
+    <<: *server
+    profiles: [scale]
+    volumes:
+      - replica-2-jobs:/var/lib/swingplate
+    networks:
+      replicas:
+        ipv4_address: ${SWINGPLATE_SUBNET:-172.30.50}.12
+        aliases: [swingplate-replicas]
+
+  replica-3:
+    <<: *server
+    profiles: [scale]
+    volumes:
+      - replica-3-jobs:/var/lib/swingplate
+    networks:
+      replicas:
+        ipv4_address: ${SWINGPLATE_SUBNET:-172.30.50}.13
+        aliases: [swingplate-replicas]
+
+  # Figure 4 (5 curves x 25 stiffnesses) across the replicas; CSV on stdout.
+  figure4:
+    <<: *image
+    profiles: [scale]
+    restart: "no"
+    command: ["swingplate-figure4"]
+    environment:
+      SWINGPLATE_TARGET: ipv4:${SWINGPLATE_SUBNET:-172.30.50}.11:50051,${SWINGPLATE_SUBNET:-172.30.50}.12:50051,${SWINGPLATE_SUBNET:-172.30.50}.13:50051
+      FIGURE4_PRESET: paper_reproduction
+      FIGURE4_POINTS: "25"
+      FIGURE4_PARALLEL: "6"
+    healthcheck:
+      disable: true        # a client, not a server
+    networks: [replicas]
+    depends_on:
+      replica-1: {condition: service_healthy}
+      replica-2: {condition: service_healthy}
+      replica-3: {condition: service_healthy}
+
+networks:
+  replicas:
+    ipam:
+      config:
+        - subnet: ${SWINGPLATE_SUBNET:-172.30.50}.0/24
+
+volumes:
+  swingplate-jobs:
+  replica-1-jobs:
+  replica-2-jobs:
+  replica-3-jobs:

@@ -1,0 +1,27 @@
+# The gRPC service layer: handlers, worker pool, streaming, sweeps, jobs and
+# their SQLite store. Depends on the converter (proto <-> solver) and the solver.
+add_library(swingplate_service STATIC
+  call_log.cc
+  column_batch.cc
+  evaluate_call.cc
+  history_layout.cc
+  job_manager.cc
+  job_service.cc
+  point_runner.cc
+  rpc_errors.cc
+  scenario_run.cc
+  server.cc
+  service_limits.cc
+  simulate_stream.cc
+  simulation_service.cc
+  sqlite_job_store.cc
+  sweep_plan.cc
+  sweep_stream.cc
+  task_window.cc
+  worker_pool.cc
+)
+target_include_directories(swingplate_service PUBLIC ${PROJECT_SOURCE_DIR}/server)
+target_link_libraries(swingplate_service
+  PUBLIC swingplate_convert swingplate_solver swingplate_proto gRPC::grpc++ Threads::Threads
+  PRIVATE gRPC::grpc++_reflection SQLite::SQLite3)
+target_compile_options(swingplate_service PRIVATE ${SWINGPLATE_WARNINGS})

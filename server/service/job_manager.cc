@@ -1,0 +1,364 @@
+#include "service/job_manager.h"
+
+#include <google/protobuf/util/message_differencer.h>
+
+#include <atomic>
+#include <chrono>
+#include <random>
+#include <vector>
+
+#include "service/call_log.h"
+#include "service/point_runner.h"
+#include "service/progress_clock.h"
+#include "service/rpc_errors.h"
+#include "service/sweep_plan.h"
+#include "service/task_window.h"
+
+namespace swingplate::service {
+namespace {
+
+constexpr size_t kMaxRequestIdLength = 128;
+
+double UnixNow() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+std::string NewJobId() {
+  static std::mutex mu;
+  static std::mt19937_64 rng{std::random_device{}()};
+  std::lock_guard<std::mutex> lock(mu);
+  char buf[24];
+  std::snprintf(buf, sizeof buf, "job-%016llx", static_cast<unsigned long long>(rng()));
+  return buf;
+}
+
+// The job's plan and point options from its request (field paths as in the request).
+grpc::Status BuildJobPlan(const v1::SubmitJobRequest& request, const ServiceLimits& limits,
+                          SweepPlan* plan, PointOptions* options) {
+  switch (request.work_case()) {
+    case v1::SubmitJobRequest::kSweep:
+      if (grpc::Status s = SweepPlan::Build(request.sweep(), "sweep", limits, plan); !s.ok()) return s;
+      break;
+    case v1::SubmitJobRequest::kScenario:
+      *plan = SweepPlan::Single(request.scenario(), "scenario");
+      break;
+    case v1::SubmitJobRequest::WORK_NOT_SET:
+      return InvalidArgument("work", "set sweep or scenario");
+  }
+  options->limits = limits;
+  options->history = WantsHistory(request.history());
+  if (options->history) {
+    Violations violations;
+    options->layout = ParseHistoryOptions(request.history(), "history", &violations);
+    if (!violations.empty()) return violations.ToStatus();
+    return CheckPointOptions(*options);
+  }
+  return grpc::Status::OK;
+}
+
+grpc::Status FromStore(const Status& s) { return ToGrpcStatus(s, ""); }
+
+}  // namespace
+
+struct JobManager::RunningJob {
+  RunningJob(SweepPlan p, PointOptions o, const v1::Job& j, uint64_t done_before)
+      : plan(std::move(p)),
+        options(std::move(o)),
+        clock(plan.size(), done_before, j.progress().elapsed_s()),
+        job(j),
+        done(done_before) {}
+
+  const SweepPlan plan;
+  const PointOptions options;
+  const ProgressClock clock;
+  std::atomic<bool> stop{false};
+  std::shared_ptr<TaskWindow> window;
+
+  std::mutex mu;  // guards the fields below and orders this job's store writes
+  v1::Job job;
+  uint64_t done;
+  std::string error;
+  bool cancelled = false;
+  bool paused = false;
+};
+
+JobManager::JobManager(JobStore* store, const ServiceEnvironment* env) : store_(store), env_(env) {}
+
+JobManager::~JobManager() { Pause(); }
+
+grpc::Status JobManager::Validate(const v1::SubmitJobRequest& request) const {
+  SweepPlan plan;
+  PointOptions options;
+  if (grpc::Status s = BuildJobPlan(request, env_->limits, &plan, &options); !s.ok()) return s;
+  return plan.ValidatePoints(env_->limits);
+}
+
+grpc::Status JobManager::Submit(const v1::SubmitJobRequest& request, v1::Job* job) {
+  if (request.request_id().empty()) {
+    return InvalidArgument("request_id", "is required (a client-chosen idempotency key)");
+  }
+  if (request.request_id().size() > kMaxRequestIdLength) {
+    return InvalidArgument("request_id", "must be at most 128 characters");
+  }
+  auto same_request = [&request](const StoredJob& existing, v1::Job* out) {
+    if (!google::protobuf::util::MessageDifferencer::Equals(existing.request, request)) {
+      return grpc::Status(grpc::StatusCode::ALREADY_EXISTS,
+                          "request_id: already used by " + existing.job.job_id() +
+                              " for a different request");
+    }
+    *out = existing.job;
+    return grpc::Status::OK;
+  };
+  Result<std::optional<StoredJob>> existing = store_->FindByRequestId(request.request_id());
+  if (!existing.ok()) return FromStore(existing.status());
+  if (existing->has_value()) return same_request(**existing, job);
+
+  if (grpc::Status s = Validate(request); !s.ok()) return s;
+
+  std::lock_guard<std::mutex> submit_lock(submit_mu_);
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (paused_) return grpc::Status(grpc::StatusCode::UNAVAILABLE, "server is shutting down");
+    if (running_.size() >= env_->limits.max_concurrent_jobs) {
+      return ResourceExhausted("max_concurrent_jobs",
+                               std::to_string(running_.size()) + " jobs are running, limit " +
+                                   std::to_string(env_->limits.max_concurrent_jobs));
+    }
+  }
+  SweepPlan plan;
+  PointOptions options;
+  (void)BuildJobPlan(request, env_->limits, &plan, &options);
+  StoredJob stored;
+  stored.request = request;
+  stored.job.set_job_id(NewJobId());
+  stored.job.set_request_id(request.request_id());
+  stored.job.set_label(request.label());
+  stored.job.set_state(v1::JOB_STATE_QUEUED);
+  stored.job.mutable_progress()->set_total(plan.size());
+  stored.job.set_created_unix_s(UnixNow());
+  Result<std::pair<StoredJob, bool>> created = store_->CreateJob(stored);
+  if (!created.ok()) return FromStore(created.status());
+  if (!created->second) return same_request(created->first, job);  // a concurrent twin won
+  if (Status s = Start(created->first); !s.ok()) return FromStore(s);
+  Log(LogLevel::kInfo, "job submitted",
+      {{"job_id", stored.job.job_id()}, {"points", std::to_string(plan.size())}});
+  Result<std::optional<StoredJob>> now = store_->GetJob(stored.job.job_id());
+  *job = now.ok() && now->has_value() ? (*now)->job : stored.job;
+  return grpc::Status::OK;
+}
+
+Status JobManager::Start(const StoredJob& stored) {
+  SweepPlan plan;
+  PointOptions options;
+  v1::Job job = stored.job;
+  if (grpc::Status s = BuildJobPlan(stored.request, env_->limits, &plan, &options); !s.ok()) {
+    job.set_state(v1::JOB_STATE_FAILED);
+    job.set_error(s.error_message());
+    job.set_finished_unix_s(UnixNow());
+    return store_->UpdateJob(job);
+  }
+  Result<std::vector<uint64_t>> stored_points = store_->StoredPointIndices(job.job_id());
+  if (!stored_points.ok()) return stored_points.status();
+  std::vector<uint64_t> pending;
+  pending.reserve(plan.size() - std::min<uint64_t>(plan.size(), stored_points->size()));
+  size_t s = 0;
+  for (uint64_t i = 0; i < plan.size(); ++i) {
+    while (s < stored_points->size() && (*stored_points)[s] < i) ++s;
+    if (s < stored_points->size() && (*stored_points)[s] == i) continue;
+    pending.push_back(i);
+  }
+  const uint64_t done_before = plan.size() - pending.size();
+  job.set_state(v1::JOB_STATE_RUNNING);
+  if (job.started_unix_s() == 0) job.set_started_unix_s(UnixNow());
+  auto running = std::make_shared<RunningJob>(std::move(plan), std::move(options), job, done_before);
+  running->job.mutable_progress()->CopyFrom(running->clock.Make(done_before));
+  if (Status st = store_->UpdateJob(running->job); !st.ok()) return st;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (paused_) return Status::Ok();  // stays RUNNING in the store; resumes next start
+    running_[job.job_id()] = running;
+  }
+  std::shared_ptr<TaskWindow> window = TaskWindow::Create(
+      env_->pool, std::move(pending), env_->pool->size() + 1,
+      [this, running](uint64_t i) { RunJobPoint(running, i); },
+      [this, running](bool stopped) { Finished(running, stopped); });
+  {
+    std::lock_guard<std::mutex> lock(running->mu);
+    running->window = window;
+  }
+  window->Pump();
+  Notify(job.job_id());
+  return Status::Ok();
+}
+
+void JobManager::RunJobPoint(const std::shared_ptr<RunningJob>& job, uint64_t index) {
+  if (job->stop.load()) return;
+  v1::PointResult result;
+  grpc::Status s = RunPoint(job->plan, index, job->options, &job->stop, &result);
+  if (job->stop.load() && result.summary().status() == v1::RUN_STATUS_CANCELLED) return;
+  std::string job_id;
+  std::shared_ptr<TaskWindow> window;
+  {
+    std::lock_guard<std::mutex> lock(job->mu);
+    job_id = job->job.job_id();
+    window = job->window;
+    if (s.ok()) {
+      ++job->done;
+      *job->job.mutable_progress() = job->clock.Make(job->done);
+      Result<uint64_t> stored = store_->AddResult(job->job, result);
+      if (!stored.ok()) s = FromStore(stored.status());
+    }
+    if (!s.ok() && job->error.empty()) job->error = s.error_message();
+  }
+  if (!s.ok()) {
+    job->stop.store(true);
+    if (window) window->Stop();
+  }
+  Notify(job_id);
+}
+
+void JobManager::Finished(const std::shared_ptr<RunningJob>& job, bool stopped) {
+  std::string job_id;
+  {
+    std::lock_guard<std::mutex> lock(job->mu);
+    job_id = job->job.job_id();
+    if (!job->paused && !job->cancelled) {
+      if (!job->error.empty()) {
+        job->job.set_state(v1::JOB_STATE_FAILED);
+        job->job.set_error(job->error);
+        job->job.set_finished_unix_s(UnixNow());
+      } else if (!stopped) {
+        job->job.set_state(v1::JOB_STATE_SUCCEEDED);
+        *job->job.mutable_progress() = job->clock.Make(job->done);
+        job->job.set_finished_unix_s(UnixNow());
+      }
+      if (IsTerminal(job->job.state())) {
+        if (Status s = store_->UpdateJob(job->job); !s.ok()) {
+          Log(LogLevel::kError, "job state not stored", {{"job_id", job_id}, {"error", s.message()}});
+        }
+        Log(LogLevel::kInfo, "job finished",
+            {{"job_id", job_id}, {"state", v1::JobState_Name(job->job.state())}});
+      }
+    }
+  }
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    auto it = running_.find(job_id);
+    if (it != running_.end() && it->second == job) running_.erase(it);
+  }
+  {
+    std::lock_guard<std::mutex> lock(job->mu);
+    job->window.reset();  // breaks the job <-> window reference cycle
+  }
+  Notify(job_id);
+}
+
+grpc::Status JobManager::Cancel(const std::string& job_id, v1::Job* out) {
+  std::shared_ptr<RunningJob> running;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    auto it = running_.find(job_id);
+    if (it != running_.end()) running = it->second;
+  }
+  if (running) {
+    std::shared_ptr<TaskWindow> window;
+    {
+      std::lock_guard<std::mutex> lock(running->mu);
+      if (!IsTerminal(running->job.state())) {
+        running->cancelled = true;
+        running->job.set_state(v1::JOB_STATE_CANCELLED);
+        running->job.set_finished_unix_s(UnixNow());
+        if (Status s = store_->UpdateJob(running->job); !s.ok()) return FromStore(s);
+      }
+      running->stop.store(true);
+      window = running->window;
+      *out = running->job;
+    }
+    if (window) window->Stop();
+    Notify(job_id);
+    return grpc::Status::OK;
+  }
+  Result<std::optional<StoredJob>> stored = store_->GetJob(job_id);
+  if (!stored.ok()) return FromStore(stored.status());
+  if (!stored->has_value()) return grpc::Status(grpc::StatusCode::NOT_FOUND, "job_id: no job " + job_id);
+  v1::Job job = (*stored)->job;
+  if (!IsTerminal(job.state())) {
+    job.set_state(v1::JOB_STATE_CANCELLED);
+    job.set_finished_unix_s(UnixNow());
+    if (Status s = store_->UpdateJob(job); !s.ok()) return FromStore(s);
+    Notify(job_id);
+  }
+  *out = job;
+  return grpc::Status::OK;
+}
+
+Status JobManager::ResumeUnfinished() {
+  Result<std::vector<StoredJob>> jobs = store_->UnfinishedJobs();
+  if (!jobs.ok()) return jobs.status();
+  for (const StoredJob& job : *jobs) {
+    Log(LogLevel::kInfo, "job resumed",
+        {{"job_id", job.job.job_id()}, {"done", std::to_string(job.job.progress().done())},
+         {"total", std::to_string(job.job.progress().total())}});
+    if (Status s = Start(job); !s.ok()) return s;
+  }
+  return Status::Ok();
+}
+
+void JobManager::Pause() {
+  std::map<std::string, std::shared_ptr<RunningJob>> running;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    paused_ = true;
+    running = running_;
+  }
+  for (auto& [id, job] : running) {
+    std::shared_ptr<TaskWindow> window;
+    {
+      std::lock_guard<std::mutex> lock(job->mu);
+      job->paused = true;
+      job->stop.store(true);
+      window = job->window;
+    }
+    if (window) window->Stop();
+  }
+  std::vector<Wake> wakes;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    for (const auto& [token, w] : watchers_) wakes.push_back(w.wake);
+  }
+  for (const Wake& wake : wakes) wake();
+}
+
+bool JobManager::paused() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return paused_;
+}
+
+size_t JobManager::running() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return running_.size();
+}
+
+void JobManager::Subscribe(const std::string& job_id, Wake wake, uint64_t* token) {
+  std::lock_guard<std::mutex> lock(mu_);
+  *token = next_token_++;
+  watchers_[*token] = Watcher{job_id, std::move(wake)};
+}
+
+void JobManager::Unsubscribe(uint64_t token) {
+  std::lock_guard<std::mutex> lock(mu_);
+  watchers_.erase(token);
+}
+
+void JobManager::Notify(const std::string& job_id) {
+  std::vector<Wake> wakes;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    for (const auto& [token, w] : watchers_) {
+      if (w.job_id == job_id) wakes.push_back(w.wake);
+    }
+  }
+  for (const Wake& wake : wakes) wake();
+}
+
+}  // namespace swingplate::service

@@ -1,0 +1,80 @@
+// JobManager: runs jobs (a sweep or one scenario submitted with SubmitJob) on
+// the shared worker pool and keeps the JobStore current: every finished point
+// is committed as it finishes, together with the job's progress; state changes
+// (RUNNING, SUCCEEDED, FAILED, CANCELLED) are committed when they happen. At
+// startup ResumeUnfinished() restarts QUEUED/RUNNING jobs, skipping the points
+// already stored. Pause() (server shutdown) stops the running points without
+// changing the jobs' stored state, so they resume at the next start.
+//
+// Watchers (WatchJob streams) subscribe to a job and are woken after each
+// stored result and state change; they read what they need from the store.
+//
+// Thread safety: all public methods may be called from any thread.
+#pragma once
+
+#include <grpcpp/support/status.h>
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "service/job_store.h"
+#include "service/service_environment.h"
+
+namespace swingplate::service {
+
+class JobManager {
+ public:
+  JobManager(JobStore* store, const ServiceEnvironment* env);
+  ~JobManager();  // Pause()s
+
+  // Validates the request (every point), then creates the job or, for a known
+  // request_id, returns the existing one. Slow for big sweeps: call it on a
+  // worker, not on a gRPC thread.
+  grpc::Status Submit(const v1::SubmitJobRequest& request, v1::Job* job);
+  grpc::Status Cancel(const std::string& job_id, v1::Job* job);
+
+  // Restarts every unfinished job found in the store.
+  Status ResumeUnfinished();
+  // Stops all running points; the jobs stay unfinished in the store.
+  void Pause();
+
+  using Wake = std::function<void()>;
+  // `*token` is written before any wake can run (Unsubscribe needs it).
+  void Subscribe(const std::string& job_id, Wake wake, uint64_t* token);
+  void Unsubscribe(uint64_t token);
+
+  // True after Pause(): watchers end their streams (UNAVAILABLE) so clients
+  // resume elsewhere.
+  bool paused() const;
+  JobStore* store() const { return store_; }
+  size_t running() const;
+
+ private:
+  struct RunningJob;
+  grpc::Status Validate(const v1::SubmitJobRequest& request) const;
+  // Starts (or resumes) `stored`; its plan was validated when it was submitted.
+  Status Start(const StoredJob& stored);
+  void RunJobPoint(const std::shared_ptr<RunningJob>& job, uint64_t index);
+  void Finished(const std::shared_ptr<RunningJob>& job, bool stopped);
+  void Notify(const std::string& job_id);
+
+  JobStore* store_;
+  const ServiceEnvironment* env_;
+
+  mutable std::mutex mu_;
+  std::map<std::string, std::shared_ptr<RunningJob>> running_;
+  bool paused_ = false;
+  std::mutex submit_mu_;  // one submission at a time: the concurrency limit is exact
+  struct Watcher {
+    std::string job_id;
+    Wake wake;
+  };
+  std::map<uint64_t, Watcher> watchers_;
+  uint64_t next_token_ = 1;
+};
+
+}  // namespace swingplate::service

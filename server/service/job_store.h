@@ -1,0 +1,82 @@
+// JobStore: where jobs and their point results live, so that they outlive the
+// client's connection and the server process. The job manager writes every
+// finished point as it finishes (one transaction each), so a crash loses no
+// finished point, and reads what is stored to resume unfinished jobs.
+// SqliteJobStore (sqlite_job_store.h) is the implementation.
+//
+// Each result has two numbers: its point index in the job's plan and its
+// arrival index (0, 1, 2, ... in the order the results were stored; WatchJob
+// resumes by arrival index).
+//
+// Thread safety: implementations must allow calls from any thread.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "solver/status.h"
+#include "swingplate/v1/service.pb.h"
+
+namespace swingplate::service {
+
+struct StoredJob {
+  v1::Job job;
+  v1::SubmitJobRequest request;
+};
+
+struct StoredResult {
+  uint64_t arrival = 0;
+  v1::PointResult result;
+};
+
+struct JobPage {
+  std::vector<v1::Job> jobs;
+  std::string next_page_token;  // empty: no more
+};
+
+// QUEUED and RUNNING are unfinished; the others are terminal.
+inline bool IsTerminal(v1::JobState state) {
+  return state == v1::JOB_STATE_SUCCEEDED || state == v1::JOB_STATE_FAILED ||
+         state == v1::JOB_STATE_CANCELLED;
+}
+
+class JobStore {
+ public:
+  virtual ~JobStore() = default;
+
+  // Inserts `job` unless a job with the same request_id exists. Returns the
+  // stored job and whether this call created it.
+  virtual Result<std::pair<StoredJob, bool>> CreateJob(const StoredJob& job) = 0;
+  virtual Result<std::optional<StoredJob>> GetJob(std::string_view job_id) = 0;
+  virtual Result<std::optional<StoredJob>> FindByRequestId(std::string_view request_id) = 0;
+  // Overwrites the job's status fields (state, progress, times, error).
+  virtual Status UpdateJob(const v1::Job& job) = 0;
+
+  // Stores a finished point and `job` (its updated progress) in one
+  // transaction; storing a point index twice keeps the first. Returns the
+  // result's arrival index.
+  virtual Result<uint64_t> AddResult(const v1::Job& job, const v1::PointResult& result) = 0;
+  // Results with arrival index >= from, in arrival order, at most `limit`.
+  virtual Result<std::vector<StoredResult>> ResultsByArrival(std::string_view job_id, uint64_t from,
+                                                             size_t limit) = 0;
+  // Results with point index >= start, by point index, at most `limit` and
+  // (after the first) at most `max_bytes` of serialized results. `*next` gets
+  // the point index to continue from, or 0 when nothing further is stored.
+  virtual Result<std::vector<v1::PointResult>> ResultsByIndex(std::string_view job_id,
+                                                              uint64_t start, size_t limit,
+                                                              uint64_t max_bytes,
+                                                              uint64_t* next) = 0;
+  virtual Result<std::vector<uint64_t>> StoredPointIndices(std::string_view job_id) = 0;
+
+  // Jobs in creation order, optionally of one state, paginated by an opaque token.
+  virtual Result<JobPage> ListJobs(v1::JobState state, size_t page_size,
+                                   std::string_view page_token) = 0;
+  // Jobs QUEUED or RUNNING (to resume at startup, and for the concurrency limit).
+  virtual Result<std::vector<StoredJob>> UnfinishedJobs() = 0;
+};
+
+}  // namespace swingplate::service

@@ -1,0 +1,104 @@
+#include "service/server.h"
+
+#include <grpcpp/ext/proto_server_reflection_plugin.h>
+#include <grpcpp/health_check_service_interface.h>
+
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "service/call_log.h"
+#include "service/job_service.h"
+#include "service/simulation_service.h"
+
+namespace swingplate::service {
+namespace {
+
+Result<std::string> ReadFile(const std::string& path, const char* what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Status::InvalidArgument(what, "cannot read file " + path);
+  std::ostringstream out;
+  out << in.rdbuf();
+  return out.str();
+}
+
+Result<std::shared_ptr<grpc::ServerCredentials>> Credentials(const ServerOptions& options) {
+  if (options.tls_cert_file.empty() != options.tls_key_file.empty()) {
+    return Status::InvalidArgument("tls", "--tls-cert and --tls-key go together");
+  }
+  if (options.tls_cert_file.empty()) return grpc::InsecureServerCredentials();
+  Result<std::string> cert = ReadFile(options.tls_cert_file, "tls_cert");
+  if (!cert.ok()) return cert.status();
+  Result<std::string> key = ReadFile(options.tls_key_file, "tls_key");
+  if (!key.ok()) return key.status();
+  grpc::SslServerCredentialsOptions ssl;
+  ssl.pem_key_cert_pairs.push_back({*key, *cert});
+  return grpc::SslServerCredentials(ssl);
+}
+
+}  // namespace
+
+Result<std::unique_ptr<SwingplateServer>> SwingplateServer::Start(const ServerOptions& options) {
+  Result<std::shared_ptr<grpc::ServerCredentials>> credentials = Credentials(options);
+  if (!credentials.ok()) return credentials.status();
+
+  std::unique_ptr<SwingplateServer> s(new SwingplateServer());
+  Result<std::unique_ptr<SqliteJobStore>> store = SqliteJobStore::Open(options.db_path);
+  if (!store.ok()) return store.status();
+  s->store_ = std::move(store).value();
+  s->pool_ = std::make_unique<WorkerPool>(options.threads);
+  s->control_ = std::make_unique<WorkerPool>(1);
+  s->env_.pool = s->pool_.get();
+  s->env_.control = s->control_.get();
+  s->env_.limits = options.limits;
+  s->env_.stream_queue_messages = options.stream_queue_messages;
+  s->env_.park_after = options.park_after;
+  s->jobs_ = std::make_unique<JobManager>(s->store_.get(), &s->env_);
+  s->simulation_ = std::make_unique<SimulationServiceImpl>(&s->env_);
+  s->job_service_ = std::make_unique<JobServiceImpl>(s->jobs_.get(), &s->env_);
+
+  grpc::EnableDefaultHealthCheckService(true);
+  grpc::reflection::InitProtoReflectionServerBuilderPlugin();
+  grpc::ServerBuilder builder;
+  builder.AddListeningPort(options.listen, *credentials, &s->port_);
+  builder.SetMaxReceiveMessageSize(static_cast<int>(
+      std::min<uint64_t>(options.limits.max_message_bytes, INT32_MAX)));
+  builder.RegisterService(s->simulation_.get());
+  builder.RegisterService(s->job_service_.get());
+  s->server_ = builder.BuildAndStart();
+  if (!s->server_ || s->port_ == 0) {
+    s->jobs_->Pause();
+    s->pool_->Stop();
+    s->control_->Stop();
+    return Status::FailedPrecondition("cannot listen on " + options.listen);
+  }
+  if (Status resumed = s->jobs_->ResumeUnfinished(); !resumed.ok()) {
+    Log(LogLevel::kError, "jobs not resumed", {{"error", resumed.message()}});
+  }
+  Log(LogLevel::kInfo, "listening",
+      {{"address", options.listen}, {"port", std::to_string(s->port_)},
+       {"threads", std::to_string(s->pool_->size())}, {"db", options.db_path},
+       {"tls", options.tls_cert_file.empty() ? "off" : "on"}});
+  return s;
+}
+
+void SwingplateServer::Shutdown(std::chrono::milliseconds grace,
+                                std::chrono::milliseconds drain_delay) {
+  if (shut_down_) return;
+  shut_down_ = true;
+  Log(LogLevel::kInfo, "draining",
+      {{"grace_ms", std::to_string(grace.count())}, {"drain_delay_ms", std::to_string(drain_delay.count())}});
+  if (auto* health = server_->GetHealthCheckService()) health->SetServingStatus(false);
+  if (drain_delay.count() > 0) std::this_thread::sleep_for(drain_delay);
+  jobs_->Pause();
+  server_->Shutdown(std::chrono::system_clock::now() + grace);
+  pool_->Stop();
+  control_->Stop();
+  Log(LogLevel::kInfo, "stopped", {});
+}
+
+SwingplateServer::~SwingplateServer() {
+  if (server_) Shutdown(std::chrono::milliseconds(0));
+}
+
+}  // namespace swingplate::service

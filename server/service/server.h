@@ -1,0 +1,75 @@
+// SwingplateServer: the whole gRPC server wired together: worker pool, job
+// store (SQLite file) and job manager, SimulationService and JobService, the
+// standard health service and server reflection, optional TLS. The binary's
+// main() only parses flags into ServerOptions; tests start the same object
+// in-process on port 0.
+//
+// Shutdown (SIGTERM in the binary): health turns NOT_SERVING (for an optional
+// drain delay the server still accepts calls), running jobs are
+// paused (they stay unfinished in the store and resume at the next start),
+// job watchers end with UNAVAILABLE, calls in progress get `grace` to finish
+// and are cancelled after it, then the workers stop.
+//
+// Thread safety: Start() and Shutdown() from one controlling thread; the
+// accessors may be used from any thread while the server runs.
+#pragma once
+
+#include <grpcpp/grpcpp.h>
+
+#include <chrono>
+#include <memory>
+#include <string>
+
+#include "service/job_manager.h"
+#include "service/service_environment.h"
+#include "service/sqlite_job_store.h"
+#include "service/worker_pool.h"
+#include "solver/status.h"
+
+namespace swingplate::service {
+
+struct ServerOptions {
+  std::string listen = "127.0.0.1:50051";  // host:port; port 0 picks a free port
+  unsigned threads = 0;                    // workers; 0 = the machine's cores
+  std::string db_path = "swingplate-jobs.sqlite";
+  ServiceLimits limits;
+  std::string tls_cert_file;  // PEM; both or neither
+  std::string tls_key_file;
+  size_t stream_queue_messages = 8;
+  std::chrono::milliseconds park_after{100};
+};
+
+class SimulationServiceImpl;
+class JobServiceImpl;
+
+class SwingplateServer {
+ public:
+  static Result<std::unique_ptr<SwingplateServer>> Start(const ServerOptions& options);
+  ~SwingplateServer();  // Shutdown(0) unless done
+
+  int port() const { return port_; }
+  // Reports NOT_SERVING and keeps serving for `drain_delay` (so probes and
+  // load balancers move new work elsewhere), then drains within `grace`.
+  void Shutdown(std::chrono::milliseconds grace,
+                std::chrono::milliseconds drain_delay = std::chrono::milliseconds(0));
+
+  WorkerPool& pool() { return *pool_; }
+  JobManager& jobs() { return *jobs_; }
+  const ServiceEnvironment& environment() const { return env_; }
+
+ private:
+  SwingplateServer() = default;
+
+  std::unique_ptr<SqliteJobStore> store_;
+  std::unique_ptr<WorkerPool> pool_;
+  std::unique_ptr<WorkerPool> control_;
+  ServiceEnvironment env_;
+  std::unique_ptr<JobManager> jobs_;
+  std::unique_ptr<SimulationServiceImpl> simulation_;
+  std::unique_ptr<JobServiceImpl> job_service_;
+  std::unique_ptr<grpc::Server> server_;
+  int port_ = 0;
+  bool shut_down_ = false;
+};
+
+}  // namespace swingplate::service

@@ -1,0 +1,31 @@
+// ServiceEnvironment: what every handler shares: the worker pool, the limits
+// and the streaming tunables. Owned by the server (server.h), outlives all calls.
+//
+// Two pools: `pool` (one thread per core) runs the solves; `control` (one
+// thread) runs short non-solve work that must not wait behind long solves in
+// the FIFO: job submission (validation, store writes) and job-watch reads.
+//
+// Thread safety: read-only after construction (the pool is itself thread-safe).
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+
+#include "service/service_limits.h"
+#include "service/worker_pool.h"
+
+namespace swingplate::service {
+
+struct ServiceEnvironment {
+  WorkerPool* pool = nullptr;
+  WorkerPool* control = nullptr;
+  ServiceLimits limits;
+  // Messages a stream may queue ahead of its reader (plus a forced tail of at
+  // most a few): memory per stream <= this many batches.
+  size_t stream_queue_messages = 8;
+  // A producer waiting this long for a stalled reader parks (frees its worker)
+  // and is resumed by recompute-and-skip once the reader drains the queue.
+  std::chrono::milliseconds park_after{100};
+};
+
+}  // namespace swingplate::service

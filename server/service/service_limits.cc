@@ -1,0 +1,50 @@
+#include "service/service_limits.h"
+
+#include <string>
+
+#include "service/rpc_errors.h"
+
+namespace swingplate::service {
+
+v1::Limits ServiceLimits::ToMessage() const {
+  v1::Limits m;
+  m.set_max_samples_per_call(max_samples_per_call);
+  m.set_max_simulated_time_s(max_simulated_time_s);
+  m.set_max_sweep_points(max_sweep_points);
+  m.set_max_concurrent_jobs(max_concurrent_jobs);
+  m.set_max_message_bytes(max_message_bytes);
+  m.set_max_scenarios_per_evaluate(max_scenarios_per_evaluate);
+  return m;
+}
+
+double SimulatedTimeBound(const Scenario& scenario) {
+  return scenario.stop.kind == StopCondition::Kind::kFinalTime ? scenario.stop.final_time
+                                                               : scenario.stop.max_time;
+}
+
+double StepCountBound(const Scenario& scenario) {
+  const double step = scenario.solver.integrator == IntegratorKind::kRungeKutta4
+                          ? scenario.solver.step
+                          : scenario.solver.max_step;
+  return SimulatedTimeBound(scenario) / step;
+}
+
+grpc::Status CheckRunLimits(const Scenario& scenario, const ServiceLimits& limits,
+                            std::string_view where) {
+  const double time = SimulatedTimeBound(scenario);
+  if (time > limits.max_simulated_time_s) {
+    return ResourceExhausted("max_simulated_time_s",
+                             std::string(where) + " simulates up to " + FormatNumber(time) +
+                                 " s, limit " + FormatNumber(limits.max_simulated_time_s) + " s");
+  }
+  const double steps = StepCountBound(scenario);
+  if (steps > static_cast<double>(limits.max_samples_per_call)) {
+    return ResourceExhausted("max_samples_per_call",
+                             std::string(where) + " computes about " +
+                                 std::to_string(static_cast<uint64_t>(steps)) + " steps, limit " +
+                                 std::to_string(limits.max_samples_per_call));
+  }
+  return grpc::Status::OK;
+}
+
+}  // namespace swingplate::service

@@ -1,0 +1,49 @@
+// ServiceLimits: the server's per-call limits (flags of swingplate-server),
+// reported in ModelInfo.limits and enforced by every handler with
+// RESOURCE_EXHAUSTED naming the limit (see rpc_errors.h).
+//
+// Thread safety: a plain value, copied into each service at construction.
+#pragma once
+
+#include <grpcpp/support/status.h>
+
+#include <cstdint>
+#include <string_view>
+
+#include "solver/scenario.h"
+#include "swingplate/v1/service.pb.h"
+
+namespace swingplate::service {
+
+struct ServiceLimits {
+  // Samples one call may send (Simulate; summed over the points of a sweep or
+  // job with histories) and steps one scenario may compute (a step computes one
+  // sample).
+  uint64_t max_samples_per_call = 10'000'000;
+  // final_time_s (STOP_FINAL_TIME) or max_time_s (semicycle stops) of any scenario.
+  double max_simulated_time_s = 200.0;
+  uint64_t max_sweep_points = 100'000;
+  // Jobs queued or running at once; SubmitJob beyond it is refused.
+  uint32_t max_concurrent_jobs = 16;
+  // Largest message the server sends or accepts (gRPC's default receive limit).
+  uint64_t max_message_bytes = 4u << 20;
+  // Solver runs of one Evaluate call, counting 2 perturbed runs per
+  // sensitivity parameter and scenario.
+  uint32_t max_scenarios_per_evaluate = 1000;
+
+  v1::Limits ToMessage() const;
+};
+
+// The longest simulated time of a run: final_time (STOP_FINAL_TIME) or the
+// semicycle stops' max_time.
+double SimulatedTimeBound(const Scenario& scenario);
+// Steps the run computes at least (RK4: exactly, DP45: with max_step).
+double StepCountBound(const Scenario& scenario);
+
+// RESOURCE_EXHAUSTED when one scenario's run is over max_simulated_time_s or
+// would compute more than max_samples_per_call steps; `where` names the
+// scenario in the message ("scenario", "scenarios[3]").
+grpc::Status CheckRunLimits(const Scenario& scenario, const ServiceLimits& limits,
+                            std::string_view where);
+
+}  // namespace swingplate::service

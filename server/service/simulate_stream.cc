@@ -1,0 +1,293 @@
+#include "service/simulate_stream.h"
+
+#include <cmath>
+#include <memory>
+#include <string>
+#include <utility>
+
+#include "convert/scenario_conversion.h"
+#include "service/call_log.h"
+#include "service/column_batch.h"
+#include "service/history_layout.h"
+#include "service/rpc_errors.h"
+#include "service/stop_sink.h"
+#include "service/stream_outlet.h"
+#include "solver/simulation.h"
+
+namespace swingplate::service {
+namespace {
+
+constexpr uint32_t kDefaultBatchSize = 1024;
+constexpr uint32_t kMaxBatchSize = 8192;
+// Bytes a SampleBatch message adds to its data (tags, sequence, counts).
+constexpr uint64_t kBatchOverheadBytes = 64;
+
+using Outlet = StreamOutlet<v1::SimulateResponse>;
+
+v1::Event ToEventMessage(const Event& e) {
+  v1::Event m;
+  switch (e.kind) {
+    case Event::Kind::kSemicycleEnd: m.set_kind(v1::Event::SEMICYCLE_END); break;
+    case Event::Kind::kFrictionSignChange: m.set_kind(v1::Event::FRICTION_SIGN_CHANGE); break;
+    case Event::Kind::kFrictionLocking: m.set_kind(v1::Event::FRICTION_LOCKING); break;
+    case Event::Kind::kNonConvergence: m.set_kind(v1::Event::NON_CONVERGENCE); break;
+  }
+  m.set_time_s(e.time);
+  m.set_step(static_cast<uint64_t>(std::max<long>(0, e.step)));
+  m.set_hinge(static_cast<uint32_t>(std::max(0, e.hinge)));
+  m.set_value(e.value);
+  return m;
+}
+
+// Upper bound of the samples a fixed-step run produces (sample 0, one per
+// step, and a possibly shortened last step); 0 when unknown (adaptive steps).
+uint64_t SampleCountUpperBound(const Scenario& s) {
+  if (s.solver.integrator != IntegratorKind::kRungeKutta4) return 0;
+  return static_cast<uint64_t>(std::ceil(SimulatedTimeBound(s) / s.solver.step)) + 2;
+}
+
+class SimulateCall : public std::enable_shared_from_this<SimulateCall> {
+ public:
+  SimulateCall(const ServiceEnvironment& env, Scenario scenario, std::string label,
+               HistoryLayout layout, uint32_t batch_size, uint64_t resume_from,
+               bool include_events, std::shared_ptr<Outlet> outlet)
+      : env_(env),
+        scenario_(std::move(scenario)),
+        label_(std::move(label)),
+        layout_(std::move(layout)),
+        batch_size_(batch_size),
+        resume_from_(resume_from),
+        include_events_(include_events),
+        outlet_(std::move(outlet)),
+        batch_(layout_.channels, batch_size_),
+        next_sample_(resume_from) {}
+
+  void Schedule() {
+    auto self = shared_from_this();
+    if (!env_.pool->Submit([self] { self->Produce(); })) {
+      outlet_->Close(grpc::Status(grpc::StatusCode::UNAVAILABLE, "server is shutting down"));
+    }
+  }
+
+ private:
+  // The sink of one (re)run: keeps every k-th sample from next_sample_ on.
+  class Sink final : public SampleSink {
+   public:
+    explicit Sink(SimulateCall* call) : call_(call) {}
+    void OnSample(long index, const SampleValues& sample) override {
+      if (!stopped_) stopped_ = !call_->OnSample(static_cast<uint64_t>(index), sample);
+    }
+    void OnEvent(const Event& event) override {
+      if (!stopped_) stopped_ = !call_->OnEvent(event, &events_seen_);
+    }
+    bool ShouldStop() override {
+      return stopped_ || call_->outlet_->cancel_flag()->load(std::memory_order_relaxed);
+    }
+
+   private:
+    SimulateCall* call_;
+    bool stopped_ = false;
+    uint64_t events_seen_ = 0;
+  };
+
+  enum class Outcome { kRunning, kParked, kCancelled, kLimit };
+
+  void Produce() {
+    if (outlet_->cancelled()) return CloseCancelled();
+    outcome_ = Outcome::kRunning;
+    if (!header_sent_ && !SendHeader()) return;
+
+    batch_.Clear();
+    Sink sink(this);
+    Result<Summary> result = Simulate(scenario_, &sink);
+    if (!result.ok()) return outlet_->Close(ToGrpcStatus(result.status(), "scenario"));
+    switch (outcome_) {
+      case Outcome::kParked: return Park();
+      case Outcome::kCancelled: return CloseCancelled();
+      case Outcome::kLimit:
+        return outlet_->Close(ResourceExhausted(
+            "max_samples_per_call", "the stream would send more than " +
+                                        std::to_string(env_.limits.max_samples_per_call) +
+                                        " samples"));
+      case Outcome::kRunning: break;
+    }
+    if (outlet_->cancelled() || result->status == RunStatus::kCancelled) return CloseCancelled();
+    if (batch_.count() > 0) EmitBatch(/*force=*/true);
+    v1::SimulateResponse summary;
+    *summary.mutable_summary() = convert::ToMessage(*result);
+    summary.mutable_summary()->set_label(label_);
+    outlet_->Push(std::move(summary), /*force=*/true);
+    outlet_->Close(grpc::Status::OK);
+  }
+
+  // Works out the effective decimation and sends the StreamHeader.
+  bool SendHeader() {
+    decimation_ = layout_.decimation;
+    if (layout_.max_samples > 0) {
+      uint64_t total = SampleCountUpperBound(scenario_);
+      if (total == 0 || DecimatedCount(total, decimation_) > layout_.max_samples) {
+        StopSink counter(outlet_->cancel_flag());
+        Result<Summary> counted = Simulate(scenario_, &counter);
+        if (!counted.ok()) {
+          outlet_->Close(ToGrpcStatus(counted.status(), "scenario"));
+          return false;
+        }
+        if (outlet_->cancelled() || counted->status == RunStatus::kCancelled) {
+          CloseCancelled();
+          return false;
+        }
+        total = static_cast<uint64_t>(counter.samples());
+      }
+      decimation_ = EffectiveDecimation(total, decimation_, layout_.max_samples);
+    }
+    v1::SimulateResponse response;
+    v1::StreamHeader* header = response.mutable_header();
+    *header->mutable_resolved() = convert::ToMessage(scenario_, label_);
+    Result<InitialState> initial = ComputeInitialState(scenario_);
+    if (initial.ok()) {
+      *header->mutable_initial() = convert::ToMessage(*initial);
+    } else if (initial.status().code() == StatusCode::kInvalidArgument) {
+      outlet_->Close(ToGrpcStatus(initial.status(), "scenario"));
+      return false;
+    }  // otherwise the run fails the same way and its Summary says why
+    for (v1::ChannelDescriptor& d : layout_.Descriptors()) *header->add_channels() = std::move(d);
+    header->set_decimation(decimation_);
+    header->set_step_s(scenario_.solver.step);
+    outlet_->Push(std::move(response), /*force=*/true);
+    header_sent_ = true;
+    return true;
+  }
+
+  // Returns false to end the run.
+  bool OnSample(uint64_t index, const SampleValues& sample) {
+    if (index % decimation_ != 0) return true;
+    const uint64_t d = index / decimation_;
+    if (d < next_sample_ + batch_.count()) return true;  // already sent (or before resume)
+    if (d - resume_from_ >= env_.limits.max_samples_per_call) {
+      outcome_ = Outcome::kLimit;
+      return false;
+    }
+    batch_.Append(sample);
+    return !batch_.full() || EmitBatch(/*force=*/false);
+  }
+
+  bool OnEvent(const Event& event, uint64_t* events_seen) {
+    if (!include_events_) return true;
+    if (static_cast<uint64_t>(std::max<long>(0, event.step)) < resume_from_ * decimation_) return true;
+    if ((*events_seen)++ < events_sent_) return true;  // sent before a park
+    v1::SimulateResponse response;
+    *response.mutable_event() = ToEventMessage(event);
+    if (!Emit(std::move(response), /*force=*/false)) return false;
+    ++events_sent_;
+    return true;
+  }
+
+  bool EmitBatch(bool force) {
+    v1::SimulateResponse response;
+    v1::SampleBatch* batch = response.mutable_batch();
+    batch->set_sequence(sequence_);
+    batch->set_first_sample(next_sample_);
+    batch_.PackInto(batch);
+    if (!Emit(std::move(response), force)) return false;
+    ++sequence_;
+    next_sample_ += batch_.count();
+    batch_.Clear();
+    return true;
+  }
+
+  // Pushes, waiting a little for a slow reader; false (with outcome_ set)
+  // when the call was cancelled or the reader is stalled.
+  bool Emit(v1::SimulateResponse response, bool force) {
+    if (force) return outlet_->Push(std::move(response), true) || Cancelled();
+    while (!outlet_->Push(std::move(response), false)) {
+      if (outlet_->cancelled()) return Cancelled();
+      if (!outlet_->WaitForSpace(env_.park_after)) {
+        if (outlet_->cancelled()) return Cancelled();
+        outcome_ = Outcome::kParked;
+        return false;
+      }
+    }
+    return true;
+  }
+
+  bool Cancelled() {
+    outcome_ = Outcome::kCancelled;
+    return false;
+  }
+
+  void Park() {
+    Log(LogLevel::kDebug, "stream parked", {{"method", "Simulate"},
+                                             {"next_sample", std::to_string(next_sample_)}});
+    auto self = shared_from_this();
+    if (!outlet_->ParkUntilSpace([self] { self->Schedule(); })) Schedule();
+  }
+
+  void CloseCancelled() {
+    outlet_->Close(grpc::Status(grpc::StatusCode::CANCELLED, "call cancelled"));
+  }
+
+ private:
+  const ServiceEnvironment& env_;
+  const Scenario scenario_;
+  const std::string label_;
+  const HistoryLayout layout_;
+  const uint32_t batch_size_;
+  const uint64_t resume_from_;
+  const bool include_events_;
+  std::shared_ptr<Outlet> outlet_;
+
+  // Producer state: survives parks, touched by one task at a time.
+  ColumnBatch batch_;
+  uint32_t decimation_ = 1;
+  bool header_sent_ = false;
+  uint64_t next_sample_;      // first decimated sample not yet sent
+  uint64_t sequence_ = 0;     // next batch's sequence number
+  uint64_t events_sent_ = 0;  // events sent in this call
+  Outcome outcome_ = Outcome::kRunning;
+};
+
+}  // namespace
+
+grpc::ServerWriteReactor<v1::SimulateResponse>* StartSimulate(grpc::CallbackServerContext* context,
+                                                             const v1::SimulateRequest& request,
+                                                             const ServiceEnvironment& env) {
+  (void)context;
+  auto record = std::make_shared<CallRecord>("Simulate", 1);
+  Outlet::Endpoints ends = Outlet::Create(
+      env.stream_queue_messages, [record](const grpc::Status& s) { record->Done(s); });
+
+  Violations violations;
+  Result<Scenario> scenario = convert::ResolveScenario(request.scenario());
+  if (!scenario.ok()) violations.Add(scenario.status(), "scenario");
+  HistoryLayout layout = ParseHistoryOptions(request.history(), "history", &violations);
+  const uint32_t batch_size = request.batch_size() == 0 ? kDefaultBatchSize : request.batch_size();
+  if (batch_size > kMaxBatchSize) {
+    violations.Add("batch_size", "must be in 1.." + std::to_string(kMaxBatchSize));
+  }
+  if (!violations.empty()) {
+    ends.outlet->Close(violations.ToStatus());
+    return ends.reactor;
+  }
+  if (grpc::Status limit = CheckRunLimits(*scenario, env.limits, "scenario"); !limit.ok()) {
+    ends.outlet->Close(limit);
+    return ends.reactor;
+  }
+  const uint64_t batch_bytes =
+      uint64_t{batch_size} * layout.channels.size() * sizeof(double) + kBatchOverheadBytes;
+  if (batch_bytes > env.limits.max_message_bytes) {
+    ends.outlet->Close(ResourceExhausted(
+        "max_message_bytes", "a batch of " + std::to_string(batch_size) + " samples x " +
+                                 std::to_string(layout.channels.size()) + " channels takes " +
+                                 std::to_string(batch_bytes) + " bytes, limit " +
+                                 std::to_string(env.limits.max_message_bytes)));
+    return ends.reactor;
+  }
+  auto call = std::make_shared<SimulateCall>(env, std::move(scenario).value(),
+                                             request.scenario().label(), std::move(layout),
+                                             batch_size, request.resume_from_sample(),
+                                             request.include_events(), ends.outlet);
+  call->Schedule();
+  return ends.reactor;
+}
+
+}  // namespace swingplate::service

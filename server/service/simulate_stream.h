@@ -1,0 +1,35 @@
+// Simulate: one scenario streamed as StreamHeader, SampleBatch / Event
+// messages, Summary (service.proto).
+//
+// Production: the solver runs on a worker (WorkerPool) and its SampleSink packs
+// the selected, decimated channels into batches of `batch_size` samples that go
+// to the call's StreamOutlet (bounded queue, one write in flight). When the
+// queue is full the sink waits up to ServiceEnvironment::park_after for the
+// reader; if the reader is stalled the run is abandoned (ShouldStop), the
+// worker returns to the pool, and once the reader drains the queue the run is
+// restarted from t = 0 and every sample already sent is skipped
+// (recompute-and-skip: the solver is deterministic, so the continuation is
+// bit-identical). resume_from_sample uses the same skipping.
+//
+// Events (include_events) are sent when the solver reports them, so an event
+// precedes the batch holding its step; on resume only events at or after the
+// first resumed sample's step are sent. With max_samples the effective
+// decimation needs the run's sample count; when it is not known in advance
+// (semicycle stops, adaptive steps) a silent counting run precedes the stream.
+//
+// Thread safety: Start() is called from the gRPC handler; the call's state is
+// then touched by one worker task at a time.
+#pragma once
+
+#include <grpcpp/grpcpp.h>
+
+#include "service/service_environment.h"
+#include "swingplate/v1/service.pb.h"
+
+namespace swingplate::service {
+
+grpc::ServerWriteReactor<v1::SimulateResponse>* StartSimulate(grpc::CallbackServerContext* context,
+                                                             const v1::SimulateRequest& request,
+                                                             const ServiceEnvironment& env);
+
+}  // namespace swingplate::service

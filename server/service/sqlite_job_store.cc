@@ -1,0 +1,339 @@
+#include "service/sqlite_job_store.h"
+
+#include <sqlite3.h>
+
+#include <charconv>
+#include <utility>
+
+namespace swingplate::service {
+namespace {
+
+constexpr const char* kSchema = R"sql(
+CREATE TABLE IF NOT EXISTS jobs (
+  seq        INTEGER PRIMARY KEY AUTOINCREMENT,
+  job_id     TEXT NOT NULL UNIQUE,
+  request_id TEXT NOT NULL UNIQUE,
+  state      INTEGER NOT NULL,
+  job        BLOB NOT NULL,      -- swingplate.v1.Job
+  request    BLOB NOT NULL       -- swingplate.v1.SubmitJobRequest
+);
+CREATE TABLE IF NOT EXISTS results (
+  job_id      TEXT NOT NULL,
+  point_index INTEGER NOT NULL,
+  arrival     INTEGER NOT NULL,
+  result      BLOB NOT NULL,     -- swingplate.v1.PointResult
+  PRIMARY KEY (job_id, point_index)
+);
+CREATE UNIQUE INDEX IF NOT EXISTS results_by_arrival ON results (job_id, arrival);
+)sql";
+
+// A prepared statement, finalized on scope exit.
+class Statement {
+ public:
+  Statement(sqlite3* db, const char* sql) : db_(db) {
+    rc_ = sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr);
+  }
+  ~Statement() { sqlite3_finalize(stmt_); }
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+
+  bool ok() const { return rc_ == SQLITE_OK || rc_ == SQLITE_ROW || rc_ == SQLITE_DONE; }
+  Status error() const {
+    return Status::Internal(std::string("job database: ") + sqlite3_errmsg(db_));
+  }
+
+  Statement& Bind(int i, std::string_view text) {
+    if (ok()) rc_ = sqlite3_bind_text(stmt_, i, text.data(), static_cast<int>(text.size()), SQLITE_TRANSIENT);
+    return *this;
+  }
+  Statement& Bind(int i, int64_t value) {
+    if (ok()) rc_ = sqlite3_bind_int64(stmt_, i, value);
+    return *this;
+  }
+  Statement& BindBlob(int i, const std::string& bytes) {
+    if (ok()) {
+      rc_ = sqlite3_bind_blob(stmt_, i, bytes.data(), static_cast<int>(bytes.size()), SQLITE_TRANSIENT);
+    }
+    return *this;
+  }
+  // True while a row is available; check ok() after the loop.
+  bool Step() {
+    if (!ok()) return false;
+    rc_ = sqlite3_step(stmt_);
+    return rc_ == SQLITE_ROW;
+  }
+  int64_t Int(int col) const { return sqlite3_column_int64(stmt_, col); }
+  std::string Blob(int col) const {
+    const void* p = sqlite3_column_blob(stmt_, col);
+    return p == nullptr ? std::string()
+                        : std::string(static_cast<const char*>(p),
+                                      static_cast<size_t>(sqlite3_column_bytes(stmt_, col)));
+  }
+
+ private:
+  sqlite3* db_;
+  sqlite3_stmt* stmt_ = nullptr;
+  int rc_;
+};
+
+Status Exec(sqlite3* db, const char* sql) {
+  char* err = nullptr;
+  if (sqlite3_exec(db, sql, nullptr, nullptr, &err) != SQLITE_OK) {
+    std::string message = std::string("job database: ") + (err ? err : "error");
+    sqlite3_free(err);
+    return Status::Internal(message);
+  }
+  return Status::Ok();
+}
+
+// BEGIN IMMEDIATE ... COMMIT, rolled back unless Commit() succeeded.
+class Transaction {
+ public:
+  explicit Transaction(sqlite3* db) : db_(db) { status_ = Exec(db, "BEGIN IMMEDIATE"); }
+  ~Transaction() {
+    if (status_.ok() && !committed_) (void)Exec(db_, "ROLLBACK");
+  }
+  const Status& status() const { return status_; }
+  Status Commit() {
+    Status s = Exec(db_, "COMMIT");
+    committed_ = s.ok();
+    return s;
+  }
+
+ private:
+  sqlite3* db_;
+  Status status_;
+  bool committed_ = false;
+};
+
+Status Corrupt(std::string_view what) {
+  return Status::Internal("job database: cannot parse a stored " + std::string(what));
+}
+
+Result<StoredJob> ParseJob(const Statement& row, int job_col, int request_col) {
+  StoredJob out;
+  if (!out.job.ParseFromString(row.Blob(job_col))) return Corrupt("job");
+  if (!out.request.ParseFromString(row.Blob(request_col))) return Corrupt("job request");
+  return out;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<SqliteJobStore>> SqliteJobStore::Open(const std::string& path) {
+  sqlite3* db = nullptr;
+  if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
+      SQLITE_OK) {
+    std::string message = "cannot open job database " + path + ": " +
+                          (db ? sqlite3_errmsg(db) : "out of memory");
+    sqlite3_close(db);
+    return Status::FailedPrecondition(message);
+  }
+  std::unique_ptr<SqliteJobStore> store(new SqliteJobStore(db));
+  sqlite3_busy_timeout(db, 5000);
+  for (const char* sql : {"PRAGMA journal_mode=WAL", "PRAGMA synchronous=NORMAL", kSchema}) {
+    if (Status s = Exec(db, sql); !s.ok()) {
+      return Status::FailedPrecondition("job database " + path + ": " + s.message());
+    }
+  }
+  return store;
+}
+
+SqliteJobStore::~SqliteJobStore() { sqlite3_close(db_); }
+
+Result<std::pair<StoredJob, bool>> SqliteJobStore::CreateJob(const StoredJob& job) {
+  std::lock_guard<std::mutex> lock(mu_);
+  Transaction tx(db_);
+  if (!tx.status().ok()) return tx.status();
+  {
+    Statement find(db_, "SELECT job, request FROM jobs WHERE request_id = ?");
+    find.Bind(1, job.job.request_id());
+    if (find.Step()) {
+      Result<StoredJob> existing = ParseJob(find, 0, 1);
+      if (!existing.ok()) return existing.status();
+      return std::make_pair(std::move(existing).value(), false);
+    }
+    if (!find.ok()) return find.error();
+  }
+  Statement insert(db_, "INSERT INTO jobs (job_id, request_id, state, job, request) VALUES (?, ?, ?, ?, ?)");
+  insert.Bind(1, job.job.job_id())
+      .Bind(2, job.job.request_id())
+      .Bind(3, static_cast<int64_t>(job.job.state()))
+      .BindBlob(4, job.job.SerializeAsString())
+      .BindBlob(5, job.request.SerializeAsString());
+  insert.Step();
+  if (!insert.ok()) return insert.error();
+  if (Status s = tx.Commit(); !s.ok()) return s;
+  return std::make_pair(job, true);
+}
+
+Result<std::optional<StoredJob>> SqliteJobStore::GetJobWhere(const char* column,
+                                                             std::string_view value) {
+  std::lock_guard<std::mutex> lock(mu_);
+  const std::string sql = std::string("SELECT job, request FROM jobs WHERE ") + column + " = ?";
+  Statement q(db_, sql.c_str());
+  q.Bind(1, value);
+  if (q.Step()) {
+    Result<StoredJob> job = ParseJob(q, 0, 1);
+    if (!job.ok()) return job.status();
+    return std::optional<StoredJob>(std::move(job).value());
+  }
+  if (!q.ok()) return q.error();
+  return std::optional<StoredJob>();
+}
+
+Result<std::optional<StoredJob>> SqliteJobStore::GetJob(std::string_view job_id) {
+  return GetJobWhere("job_id", job_id);
+}
+
+Result<std::optional<StoredJob>> SqliteJobStore::FindByRequestId(std::string_view request_id) {
+  return GetJobWhere("request_id", request_id);
+}
+
+Status SqliteJobStore::UpdateJob(const v1::Job& job) {
+  std::lock_guard<std::mutex> lock(mu_);
+  Statement q(db_, "UPDATE jobs SET state = ?, job = ? WHERE job_id = ?");
+  q.Bind(1, static_cast<int64_t>(job.state())).BindBlob(2, job.SerializeAsString()).Bind(3, job.job_id());
+  q.Step();
+  return q.ok() ? Status::Ok() : q.error();
+}
+
+Result<uint64_t> SqliteJobStore::AddResult(const v1::Job& job, const v1::PointResult& result) {
+  std::lock_guard<std::mutex> lock(mu_);
+  Transaction tx(db_);
+  if (!tx.status().ok()) return tx.status();
+  {
+    Statement existing(db_, "SELECT arrival FROM results WHERE job_id = ? AND point_index = ?");
+    existing.Bind(1, job.job_id()).Bind(2, static_cast<int64_t>(result.index()));
+    if (existing.Step()) return static_cast<uint64_t>(existing.Int(0));
+    if (!existing.ok()) return existing.error();
+  }
+  int64_t arrival = 0;
+  {
+    Statement next(db_, "SELECT COALESCE(MAX(arrival) + 1, 0) FROM results WHERE job_id = ?");
+    next.Bind(1, job.job_id());
+    if (next.Step()) arrival = next.Int(0);
+    if (!next.ok()) return next.error();
+  }
+  {
+    Statement insert(db_, "INSERT INTO results (job_id, point_index, arrival, result) VALUES (?, ?, ?, ?)");
+    insert.Bind(1, job.job_id())
+        .Bind(2, static_cast<int64_t>(result.index()))
+        .Bind(3, arrival)
+        .BindBlob(4, result.SerializeAsString());
+    insert.Step();
+    if (!insert.ok()) return insert.error();
+  }
+  {
+    Statement update(db_, "UPDATE jobs SET state = ?, job = ? WHERE job_id = ?");
+    update.Bind(1, static_cast<int64_t>(job.state())).BindBlob(2, job.SerializeAsString()).Bind(3, job.job_id());
+    update.Step();
+    if (!update.ok()) return update.error();
+  }
+  if (Status s = tx.Commit(); !s.ok()) return s;
+  return static_cast<uint64_t>(arrival);
+}
+
+Result<std::vector<StoredResult>> SqliteJobStore::ResultsByArrival(std::string_view job_id,
+                                                                   uint64_t from, size_t limit) {
+  std::lock_guard<std::mutex> lock(mu_);
+  Statement q(db_,
+              "SELECT arrival, result FROM results WHERE job_id = ? AND arrival >= ? "
+              "ORDER BY arrival LIMIT ?");
+  q.Bind(1, job_id).Bind(2, static_cast<int64_t>(from)).Bind(3, static_cast<int64_t>(limit));
+  std::vector<StoredResult> out;
+  while (q.Step()) {
+    StoredResult r;
+    r.arrival = static_cast<uint64_t>(q.Int(0));
+    if (!r.result.ParseFromString(q.Blob(1))) return Corrupt("result");
+    out.push_back(std::move(r));
+  }
+  if (!q.ok()) return q.error();
+  return out;
+}
+
+Result<std::vector<v1::PointResult>> SqliteJobStore::ResultsByIndex(std::string_view job_id,
+                                                                    uint64_t start, size_t limit,
+                                                                    uint64_t max_bytes,
+                                                                    uint64_t* next) {
+  std::lock_guard<std::mutex> lock(mu_);
+  // One row more than asked tells whether anything follows.
+  Statement q(db_,
+              "SELECT point_index, result FROM results WHERE job_id = ? AND point_index >= ? "
+              "ORDER BY point_index LIMIT ?");
+  q.Bind(1, job_id).Bind(2, static_cast<int64_t>(start)).Bind(3, static_cast<int64_t>(limit) + 1);
+  std::vector<v1::PointResult> out;
+  uint64_t bytes = 0;
+  *next = 0;
+  while (q.Step()) {
+    const std::string blob = q.Blob(1);
+    if (out.size() == limit || (!out.empty() && bytes + blob.size() > max_bytes)) {
+      *next = static_cast<uint64_t>(q.Int(0));
+      break;
+    }
+    v1::PointResult r;
+    if (!r.ParseFromString(blob)) return Corrupt("result");
+    bytes += blob.size();
+    out.push_back(std::move(r));
+  }
+  if (!q.ok()) return q.error();
+  return out;
+}
+
+Result<std::vector<uint64_t>> SqliteJobStore::StoredPointIndices(std::string_view job_id) {
+  std::lock_guard<std::mutex> lock(mu_);
+  Statement q(db_, "SELECT point_index FROM results WHERE job_id = ? ORDER BY point_index");
+  q.Bind(1, job_id);
+  std::vector<uint64_t> out;
+  while (q.Step()) out.push_back(static_cast<uint64_t>(q.Int(0)));
+  if (!q.ok()) return q.error();
+  return out;
+}
+
+Result<JobPage> SqliteJobStore::ListJobs(v1::JobState state, size_t page_size,
+                                         std::string_view page_token) {
+  int64_t after = 0;
+  if (!page_token.empty()) {
+    auto [ptr, ec] = std::from_chars(page_token.data(), page_token.data() + page_token.size(), after);
+    if (ec != std::errc() || ptr != page_token.data() + page_token.size() || after < 0) {
+      return Status::InvalidArgument("page_token", "is not a token returned by ListJobs");
+    }
+  }
+  std::lock_guard<std::mutex> lock(mu_);
+  Statement q(db_,
+              "SELECT seq, job, request FROM jobs WHERE seq > ? AND (? = 0 OR state = ?) "
+              "ORDER BY seq LIMIT ?");
+  q.Bind(1, after)
+      .Bind(2, static_cast<int64_t>(state))
+      .Bind(3, static_cast<int64_t>(state))
+      .Bind(4, static_cast<int64_t>(page_size) + 1);
+  JobPage page;
+  int64_t last = after;
+  while (q.Step()) {
+    if (page.jobs.size() == page_size) {
+      page.next_page_token = std::to_string(last);
+      break;
+    }
+    Result<StoredJob> job = ParseJob(q, 1, 2);
+    if (!job.ok()) return job.status();
+    page.jobs.push_back(std::move(job->job));
+    last = q.Int(0);
+  }
+  if (!q.ok()) return q.error();
+  return page;
+}
+
+Result<std::vector<StoredJob>> SqliteJobStore::UnfinishedJobs() {
+  std::lock_guard<std::mutex> lock(mu_);
+  Statement q(db_, "SELECT job, request FROM jobs WHERE state IN (?, ?) ORDER BY seq");
+  q.Bind(1, static_cast<int64_t>(v1::JOB_STATE_QUEUED)).Bind(2, static_cast<int64_t>(v1::JOB_STATE_RUNNING));
+  std::vector<StoredJob> out;
+  while (q.Step()) {
+    Result<StoredJob> job = ParseJob(q, 0, 1);
+    if (!job.ok()) return job.status();
+    if (!IsTerminal(job->job.state())) out.push_back(std::move(job).value());
+  }
+  if (!q.ok()) return q.error();
+  return out;
+}
+
+}  // namespace swingplate::service

@@ -1,0 +1,50 @@
+// SqliteJobStore: the JobStore in one SQLite file (--db), in WAL mode with
+// synchronous=NORMAL: every committed transaction survives a crash or kill -9
+// of the server process (an OS crash or power loss may lose the last few).
+// Jobs and results are stored as serialized protobuf messages next to the
+// columns the queries need.
+//
+// Thread safety: one connection guarded by a mutex; every method may be called
+// from any thread.
+#pragma once
+
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "service/job_store.h"
+
+struct sqlite3;
+
+namespace swingplate::service {
+
+class SqliteJobStore final : public JobStore {
+ public:
+  // Opens (creating if needed) the database file and its schema.
+  static Result<std::unique_ptr<SqliteJobStore>> Open(const std::string& path);
+  ~SqliteJobStore() override;
+
+  Result<std::pair<StoredJob, bool>> CreateJob(const StoredJob& job) override;
+  Result<std::optional<StoredJob>> GetJob(std::string_view job_id) override;
+  Result<std::optional<StoredJob>> FindByRequestId(std::string_view request_id) override;
+  Status UpdateJob(const v1::Job& job) override;
+  Result<uint64_t> AddResult(const v1::Job& job, const v1::PointResult& result) override;
+  Result<std::vector<StoredResult>> ResultsByArrival(std::string_view job_id, uint64_t from,
+                                                     size_t limit) override;
+  Result<std::vector<v1::PointResult>> ResultsByIndex(std::string_view job_id, uint64_t start,
+                                                      size_t limit, uint64_t max_bytes,
+                                                      uint64_t* next) override;
+  Result<std::vector<uint64_t>> StoredPointIndices(std::string_view job_id) override;
+  Result<JobPage> ListJobs(v1::JobState state, size_t page_size,
+                           std::string_view page_token) override;
+  Result<std::vector<StoredJob>> UnfinishedJobs() override;
+
+ private:
+  explicit SqliteJobStore(sqlite3* db) : db_(db) {}
+  Result<std::optional<StoredJob>> GetJobWhere(const char* column, std::string_view value);
+
+  std::mutex mu_;
+  sqlite3* db_;
+};
+
+}  // namespace swingplate::service

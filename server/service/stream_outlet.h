@@ -1,0 +1,261 @@
+// StreamOutlet: a server-streaming call's bounded outbox. A producer (a task
+// on the worker pool) pushes responses; the call's ServerWriteReactor (gRPC's
+// callback API, as in gRPC's route_guide callback example) writes them one at
+// a time: exactly one write in flight, the next message started when the
+// previous write completes. The queue holds at most `capacity` messages
+// (forced pushes may add a small, producer-bounded number more), so a reader
+// that stops reading makes the producer wait or park, never the server buffer
+// without bound.
+//
+// Parking: a producer that finds the queue full calls ParkUntilSpace(resume)
+// and returns its worker to the pool; `resume` runs once the reader has drained
+// the queue to half its capacity, or the call was cancelled (the producer then
+// sees cancelled() and calls Close()).
+//
+// Lifetime: Create() returns the reactor for the handler to hand to gRPC and
+// a shared_ptr the producer keeps. The reactor deletes itself in OnDone(); the
+// outlet never touches it after Finish() (the decision to write or finish is
+// taken under one mutex, so a write is never started after Finish).
+//
+// Thread safety: every public method may be called from any thread.
+#pragma once
+
+#include <grpcpp/grpcpp.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstddef>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <utility>
+
+#include "service/stream_gauges.h"
+
+namespace swingplate::service {
+
+template <typename Response>
+class StreamOutlet {
+ public:
+  using Reactor = grpc::ServerWriteReactor<Response>;
+  // Called from the reactor's OnDone with the status the call finished with.
+  using DoneCallback = std::function<void(const grpc::Status&)>;
+
+  struct Endpoints {
+    Reactor* reactor;                      // return this from the handler
+    std::shared_ptr<StreamOutlet> outlet;  // the producer's side
+  };
+
+  static Endpoints Create(size_t capacity, DoneCallback on_done) {
+    std::shared_ptr<StreamOutlet> outlet(new StreamOutlet(capacity, std::move(on_done)));
+    auto* reactor = new OutletReactor(outlet);
+    outlet->reactor_ = reactor;
+    return {reactor, outlet};
+  }
+
+  // Queues `message` (moved from only when accepted). Without `force` it is
+  // refused (false) when the queue is full; it is always refused after
+  // cancellation or Close().
+  bool Push(Response&& message, bool force = false) {
+    Action action;
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      if (cancelled_ || closing_) return false;
+      if (!force && queue_.size() >= capacity_) return false;
+      Count(message, +1);
+      queue_.push_back(std::move(message));
+      high_water_ = std::max(high_water_, queue_.size());
+      action = AdvanceLocked();
+    }
+    Perform(std::move(action));
+    return true;
+  }
+
+  // Blocks up to `timeout` for room in the queue; false on timeout or cancel.
+  bool WaitForSpace(std::chrono::milliseconds timeout) {
+    std::unique_lock<std::mutex> lock(mu_);
+    cv_.wait_for(lock, timeout, [this] { return cancelled_ || queue_.size() < capacity_; });
+    return !cancelled_ && queue_.size() < capacity_;
+  }
+
+  // Returns false (nothing stored) when there is room or the call is cancelled:
+  // the caller continues at once. Otherwise stores `resume`, to be run once
+  // (from a gRPC thread; it must only schedule work) when the queue is half
+  // empty or the call is cancelled, and returns true.
+  bool ParkUntilSpace(std::function<void()> resume) {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (cancelled_ || queue_.size() < capacity_) return false;
+    resume_ = std::move(resume);
+    StreamGauges::parks.fetch_add(1, std::memory_order_relaxed);
+    return true;
+  }
+
+  // Runs `hook` once (from a gRPC thread; it must only schedule work) when the
+  // call is cancelled, or at once if it already is: for producers that sleep
+  // without parking (a job watch waiting for results).
+  void OnCancelled(std::function<void()> hook) {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      if (!cancelled_) {
+        cancel_hook_ = std::move(hook);
+        return;
+      }
+    }
+    hook();
+  }
+
+  // Ends the stream with `status` once the queued messages are written (at
+  // once if the call is cancelled). Later calls are ignored.
+  void Close(grpc::Status status) {
+    Action action;
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      if (closing_) return;
+      closing_ = true;
+      final_status_ = std::move(status);
+      action = AdvanceLocked();
+    }
+    Perform(std::move(action));
+  }
+
+  bool cancelled() const { return cancel_flag_.load(); }
+  // Set once the call is cancelled (client cancel, deadline, broken stream,
+  // server shutdown); cheap enough to poll once per solver step.
+  const std::atomic<bool>* cancel_flag() const { return &cancel_flag_; }
+  bool closed() const {
+    std::lock_guard<std::mutex> lock(mu_);
+    return closing_;
+  }
+  size_t queued() const {
+    std::lock_guard<std::mutex> lock(mu_);
+    return queue_.size();
+  }
+  // Largest queue length seen (tests check that it stays bounded).
+  size_t high_water() const {
+    std::lock_guard<std::mutex> lock(mu_);
+    return high_water_;
+  }
+  size_t capacity() const { return capacity_; }
+
+ private:
+  class OutletReactor final : public Reactor {
+   public:
+    explicit OutletReactor(std::shared_ptr<StreamOutlet> outlet) : outlet_(std::move(outlet)) {}
+    void OnWriteDone(bool ok) override { outlet_->OnWriteDone(ok); }
+    void OnCancel() override { outlet_->OnCancel(); }
+    void OnDone() override {
+      outlet_->OnDone();
+      delete this;
+    }
+
+   private:
+    std::shared_ptr<StreamOutlet> outlet_;
+  };
+
+  // What to do outside the lock after a state change.
+  struct Action {
+    const Response* write = nullptr;
+    std::optional<grpc::Status> finish;
+    std::function<void()> resume;
+    std::function<void()> cancel_hook;
+  };
+
+  StreamOutlet(size_t capacity, DoneCallback on_done)
+      : capacity_(std::max<size_t>(1, capacity)), on_done_(std::move(on_done)) {}
+
+  // Decides the next step; only one of "write" and "finish" can be chosen, and
+  // never while a write is in flight.
+  Action AdvanceLocked() {
+    Action action;
+    if (cancelled_) {
+      for (const Response& m : queue_) Count(m, -1);
+      queue_.clear();
+      if (resume_) action.resume = std::exchange(resume_, nullptr);
+      if (cancel_hook_) action.cancel_hook = std::exchange(cancel_hook_, nullptr);
+    } else if (resume_ && queue_.size() <= capacity_ / 2) {
+      action.resume = std::exchange(resume_, nullptr);
+    }
+    if (finished_ || write_in_flight_) return action;
+    if (!queue_.empty()) {
+      Count(queue_.front(), -1);
+      in_flight_ = std::move(queue_.front());
+      queue_.pop_front();
+      write_in_flight_ = true;
+      action.write = &in_flight_;
+      cv_.notify_all();
+    } else if (closing_) {
+      finished_ = true;
+      action.finish = cancelled_ && final_status_.ok()
+                          ? grpc::Status(grpc::StatusCode::CANCELLED, "call cancelled")
+                          : final_status_;
+    }
+    return action;
+  }
+
+  static void Count(const Response& message, int sign) {
+    StreamGauges::queued_messages.fetch_add(sign, std::memory_order_relaxed);
+    StreamGauges::queued_bytes.fetch_add(sign * static_cast<int64_t>(message.ByteSizeLong()),
+                                         std::memory_order_relaxed);
+  }
+
+  void Perform(Action action) {
+    if (action.write != nullptr) reactor_->StartWrite(action.write);
+    if (action.finish) reactor_->Finish(*action.finish);
+    if (action.resume) action.resume();
+    if (action.cancel_hook) action.cancel_hook();
+  }
+
+  // A failed write means the stream is broken: the client went away.
+  void OnWriteDone(bool ok) { Transition(/*write_done=*/true, /*cancel=*/!ok); }
+  void OnCancel() { Transition(/*write_done=*/false, /*cancel=*/true); }
+
+  void Transition(bool write_done, bool cancel) {
+    Action action;
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      if (write_done) write_in_flight_ = false;
+      if (cancel) {
+        cancelled_ = true;
+        cancel_flag_.store(true);
+      }
+      action = AdvanceLocked();
+      cv_.notify_all();
+    }
+    Perform(std::move(action));
+  }
+
+  void OnDone() {
+    grpc::Status status;
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      status = cancelled_ && final_status_.ok()
+                   ? grpc::Status(grpc::StatusCode::CANCELLED, "call cancelled")
+                   : final_status_;
+    }
+    if (on_done_) on_done_(status);
+  }
+
+  const size_t capacity_;
+  DoneCallback on_done_;
+  Reactor* reactor_ = nullptr;
+
+  mutable std::mutex mu_;
+  std::condition_variable cv_;
+  std::deque<Response> queue_;
+  Response in_flight_;
+  size_t high_water_ = 0;
+  bool write_in_flight_ = false;
+  bool closing_ = false;
+  bool finished_ = false;
+  bool cancelled_ = false;
+  std::atomic<bool> cancel_flag_{false};
+  grpc::Status final_status_;
+  std::function<void()> resume_;
+  std::function<void()> cancel_hook_;
+};
+
+}  // namespace swingplate::service

@@ -1,0 +1,91 @@
+#include "service/task_window.h"
+
+#include <algorithm>
+#include <utility>
+
+namespace swingplate::service {
+
+std::shared_ptr<TaskWindow> TaskWindow::Create(WorkerPool* pool, std::vector<uint64_t> items,
+                                               unsigned window, Run run, Done done, Gate gate) {
+  return std::shared_ptr<TaskWindow>(new TaskWindow(pool, std::move(items), window, std::move(run),
+                                                    std::move(done), std::move(gate)));
+}
+
+TaskWindow::TaskWindow(WorkerPool* pool, std::vector<uint64_t> items, unsigned window, Run run,
+                       Done done, Gate gate)
+    : pool_(pool),
+      items_(std::move(items)),
+      window_(std::max(1u, window)),
+      run_(std::move(run)),
+      done_(std::move(done)),
+      gate_(std::move(gate)) {}
+
+void TaskWindow::Pump() {
+  auto self = shared_from_this();
+  for (;;) {
+    uint64_t item = 0;
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      if (stopped_ || next_ >= items_.size() || in_flight_ >= window_) break;
+      item = items_[next_++];
+      ++in_flight_;
+    }
+    // The gate is asked outside the lock: it may take other locks (the outlet).
+    if (gate_ && !gate_()) {
+      std::lock_guard<std::mutex> lock(mu_);
+      --next_;
+      --in_flight_;
+      break;
+    }
+    if (!pool_->Submit([self, item] {
+          self->run_(item);
+          self->Finished();
+        })) {
+      std::lock_guard<std::mutex> lock(mu_);
+      --in_flight_;
+      stopped_ = true;
+      break;
+    }
+  }
+  bool call_done;
+  bool stopped;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    call_done = TakeDoneLocked();
+    stopped = stopped_;
+  }
+  if (call_done) done_(stopped);
+}
+
+void TaskWindow::Stop() {
+  bool call_done;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    stopped_ = true;
+    call_done = TakeDoneLocked();
+  }
+  if (call_done) done_(true);
+}
+
+uint64_t TaskWindow::finished() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return finished_;
+}
+
+void TaskWindow::Finished() {
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    --in_flight_;
+    ++finished_;
+  }
+  Pump();
+}
+
+bool TaskWindow::TakeDoneLocked() {
+  if (done_called_ || in_flight_ > 0) return false;
+  if (!stopped_ && next_ < items_.size()) return false;
+  done_called_ = true;
+  return true;
+}
+
+}  // namespace swingplate::service

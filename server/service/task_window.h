@@ -1,0 +1,64 @@
+// TaskWindow: runs the items of one call (Evaluate runs, sweep points, job
+// points) on the shared WorkerPool with at most `window` of them queued or
+// running at a time. A finished item launches the next, so concurrent calls
+// interleave in the pool's FIFO instead of one call flooding it, and a
+// streaming call can hold launches back (the gate) while its reader is slow.
+//
+// Thread safety: all methods may be called from any thread; `run` is called on
+// workers, concurrently for different items; `done` is called exactly once,
+// from the thread that finished the last item (or from Stop()/Pump() when
+// nothing is in flight).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include "service/worker_pool.h"
+
+namespace swingplate::service {
+
+class TaskWindow : public std::enable_shared_from_this<TaskWindow> {
+ public:
+  using Run = std::function<void(uint64_t item)>;
+  using Gate = std::function<bool()>;  // may another item start now?
+  using Done = std::function<void(bool stopped)>;
+
+  static std::shared_ptr<TaskWindow> Create(WorkerPool* pool, std::vector<uint64_t> items,
+                                            unsigned window, Run run, Done done,
+                                            Gate gate = nullptr);
+
+  // Launches items while the window and the gate allow. Call once to start and
+  // again whenever the gate may have opened.
+  void Pump();
+  // No further launches; `done(true)` follows once the running items return.
+  void Stop();
+
+  uint64_t finished() const;
+  uint64_t total() const { return items_.size(); }
+
+ private:
+  TaskWindow(WorkerPool* pool, std::vector<uint64_t> items, unsigned window, Run run, Done done,
+             Gate gate);
+  void Finished();
+  // Under mu_: true when `done` must be called now (and marks it called).
+  bool TakeDoneLocked();
+
+  WorkerPool* pool_;
+  const std::vector<uint64_t> items_;
+  const unsigned window_;
+  const Run run_;
+  const Done done_;
+  const Gate gate_;
+
+  mutable std::mutex mu_;
+  size_t next_ = 0;
+  unsigned in_flight_ = 0;
+  uint64_t finished_ = 0;
+  bool stopped_ = false;
+  bool done_called_ = false;
+};
+
+}  // namespace swingplate::service

@@ -1,0 +1,126 @@
+// swingplate-server: parses flags into ServerOptions, starts the server
+// (service/server.h), prints "LISTENING <port>" on stdout, and on SIGTERM or
+// SIGINT reports NOT_SERVING, keeps serving for --drain-delay seconds, drains
+// within --grace seconds and exits 0.
+#include <malloc.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include "service/call_log.h"
+#include "service/server.h"
+
+namespace {
+
+// glibc returns freed memory to the OS eagerly; streaming allocates and frees
+// large message buffers all the time, and trimming made it slow and erratic
+// (toolchain.md section 4).
+void TuneMalloc() {
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  mallopt(M_MMAP_THRESHOLD, 8 << 20);
+}
+
+// SIGTERM/SIGINT, whichever thread receives them, are written to a pipe that
+// main() reads (the self-pipe trick: only write() in the handler).
+int g_signal_pipe[2] = {-1, -1};
+
+void OnSignal(int sig) {
+  const unsigned char byte = static_cast<unsigned char>(sig);
+  [[maybe_unused]] ssize_t n = write(g_signal_pipe[1], &byte, 1);
+}
+
+bool InstallSignalHandlers() {
+  if (pipe(g_signal_pipe) != 0) return false;
+  struct sigaction action {};
+  action.sa_handler = OnSignal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESTART;
+  return sigaction(SIGTERM, &action, nullptr) == 0 && sigaction(SIGINT, &action, nullptr) == 0;
+}
+
+int WaitForSignal() {
+  unsigned char byte = 0;
+  while (read(g_signal_pipe[0], &byte, 1) != 1) {
+  }
+  return byte;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using swingplate::service::ServerOptions;
+  ServerOptions options;
+  double grace_s = 10.0;
+  double drain_delay_s = 0.0;
+  std::string log_level = "info";
+
+  CLI::App app{"swingplate-server: the swinging-plate simulation server (gRPC, swingplate.v1)"};
+  app.add_option("--listen", options.listen,
+                 "host:port to listen on; port 0 picks a free port (printed as LISTENING <port>)")
+      ->capture_default_str();
+  app.add_option("--threads", options.threads, "worker threads for solves (0 = cores)")
+      ->capture_default_str();
+  app.add_option("--db", options.db_path, "SQLite file for jobs and their results")->capture_default_str();
+  app.add_option("--grace", grace_s, "seconds that calls in progress get to finish on SIGTERM")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--drain-delay", drain_delay_s,
+                 "seconds to keep serving while reporting NOT_SERVING before draining")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--log-level", log_level, "debug, info, warning, error or off")->capture_default_str();
+  app.add_option("--tls-cert", options.tls_cert_file, "PEM certificate chain (enables TLS, with --tls-key)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--tls-key", options.tls_key_file, "PEM private key")->check(CLI::ExistingFile);
+  auto& limits = options.limits;
+  app.add_option("--max-samples-per-call", limits.max_samples_per_call,
+                 "samples one call may stream, and steps one scenario may compute")
+      ->capture_default_str();
+  app.add_option("--max-simulated-time", limits.max_simulated_time_s,
+                 "longest simulated time of a scenario [s]")
+      ->capture_default_str();
+  app.add_option("--max-sweep-points", limits.max_sweep_points, "points of one sweep or job")
+      ->capture_default_str();
+  app.add_option("--max-concurrent-jobs", limits.max_concurrent_jobs, "jobs queued or running at once")
+      ->capture_default_str();
+  app.add_option("--max-message-bytes", limits.max_message_bytes, "largest message sent or accepted")
+      ->capture_default_str();
+  app.add_option("--max-scenarios-per-evaluate", limits.max_scenarios_per_evaluate,
+                 "solver runs per Evaluate call (2 more per sensitivity parameter)")
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  auto level = swingplate::service::ParseLogLevel(log_level);
+  if (!level.ok()) {
+    std::cerr << "--log-level: " << level.status().rule() << "\n";
+    return 2;
+  }
+  swingplate::service::SetLogLevel(*level);
+  TuneMalloc();
+
+  if (!InstallSignalHandlers()) {
+    std::cerr << "swingplate-server: cannot install signal handlers\n";
+    return 1;
+  }
+  auto server = swingplate::service::SwingplateServer::Start(options);
+  if (!server.ok()) {
+    std::cerr << "swingplate-server: " << server.status().message() << "\n";
+    return 1;
+  }
+  std::printf("LISTENING %d\n", (*server)->port());
+  std::fflush(stdout);
+
+  const int received = WaitForSignal();
+  swingplate::service::Log(swingplate::service::LogLevel::kInfo, "signal",
+                           {{"signal", received == SIGTERM ? "SIGTERM" : "SIGINT"}});
+  (*server)->Shutdown(std::chrono::milliseconds(static_cast<long>(grace_s * 1000)),
+                      std::chrono::milliseconds(static_cast<long>(drain_delay_s * 1000)));
+  server->reset();
+  swingplate::service::Log(swingplate::service::LogLevel::kInfo, "exit", {});
+  return 0;
+}

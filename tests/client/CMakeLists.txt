@@ -1,0 +1,22 @@
+# Command-line client tests: the `swingplate` binary against a real
+# swingplate-server (started on a free port by conftest.py, via the Python
+# package's LocalServer), driven by pytest: run, sweep with CSV output, jobs
+# lifecycle, reproduce vs the local tool, usage errors and exit codes.
+get_property(package_dir GLOBAL PROPERTY SWINGPLATE_PYTHON_PACKAGE_DIR)
+if(NOT package_dir OR NOT TARGET swingplate-server OR NOT TARGET swingplate)
+  message(STATUS "tests/client: needs swingplate, swingplate-server and the Python package; skipped")
+  return()
+endif()
+set(env
+  PYTHONPATH=${package_dir}/src
+  PYTHONDONTWRITEBYTECODE=1
+  SWINGPLATE_SERVER=$<TARGET_FILE:swingplate-server>
+  SWINGPLATE_CLI=$<TARGET_FILE:swingplate>)
+if(TARGET swingplate-reproduce)
+  list(APPEND env SWINGPLATE_REPRODUCE=$<TARGET_FILE:swingplate-reproduce>)
+endif()
+foreach(suite run_and_sweep jobs errors reproduce tls)
+  add_test(NAME client.${suite}
+           COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_${suite}.py)
+  set_tests_properties(client.${suite} PROPERTIES ENVIRONMENT "${env}" TIMEOUT 180)
+endforeach()

@@ -1,9 +1,40 @@
 #!/usr/bin/env bash
-# The main job: installs what is needed (apt-get), builds, and recomputes every
-# figure the paper reports (both presets), writing reproduction/{reproduction.md,
-# reproduction.json,figure4.csv,figure4.png}.
+# The main job. Installs what is needed (apt-get), builds, then
+#  1. recomputes every figure the paper reports in-process (both presets):
+#     reproduction/local/{reproduction.md,reproduction.json,figure4.csv,figure4.png};
+#  2. starts a swingplate-server on a free loopback port and recomputes the same
+#     table through it with the C++ client (reproduction/server/...), and
+#     Figure 4 through the Python client (reproduction/figure4-python.png);
+#  3. stops the server (SIGTERM, graceful drain).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
-"${BUILD_DIR:-build}/server/tools/reproduce/swingplate-reproduce" --out reproduction "$@"
+B=${BUILD_DIR:-build}
+OUT=${OUT:-reproduction}
+mkdir -p "$OUT/local" "$OUT/server"
+
+echo "== 1. paper reproduction, in-process"
+"$B/server/tools/reproduce/swingplate-reproduce" --out "$OUT/local"
+
+echo "== 2. the same through a server"
+"$B/server/tools/server/swingplate-server" --listen 127.0.0.1:0 --db "$OUT/server/jobs.sqlite" \
+  > "$OUT/server/stdout.log" 2> "$OUT/server/server.log" &
+server=$!
+trap 'kill -TERM $server 2>/dev/null || true; wait $server 2>/dev/null || true' EXIT
+port=""
+for _ in $(seq 1 100); do
+  port=$(sed -n 's/^LISTENING \([0-9]*\)$/\1/p' "$OUT/server/stdout.log" | head -n 1)
+  [ -n "$port" ] && break
+  kill -0 $server 2>/dev/null || { cat "$OUT/server/server.log" >&2; exit 1; }
+  sleep 0.1
+done
+[ -n "$port" ] || { echo "server did not start" >&2; exit 1; }
+target=127.0.0.1:$port
+echo "server listening on $target"
+"$B/client/cpp/swingplate" --target "$target" health
+"$B/client/cpp/swingplate" --target "$target" reproduce --out "$OUT/server" --quiet
+PYTHONPATH="$B/client/python/package/src" /usr/bin/python3 client/python/examples/figure4.py \
+  --target "$target" --preset paper_reproduction --output "$OUT/figure4-python.png"
+
+echo "== done: $OUT/local (in-process), $OUT/server (through the server), $OUT/figure4-python.png"

@@ -238,8 +238,10 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
       const SampleValues previous = sample;
       y = y_next;
       k1 = k_next;
-      t += step;
       ++n;
+      // Fixed steps: t = n h exactly (no drift from summing h); adaptive or a
+      // shortened last step: accumulate.
+      t = (!adaptive && step == opt.step) ? static_cast<double>(n) * opt.step : t + step;
       FillSample(p, t, y, eom.last(), &sample);
       if (sink) sink->OnSample(n, sample);
       max_energy_error = std::max(max_energy_error, std::abs(sample[kEnergyBalance] - energy0));

@@ -130,7 +130,7 @@ void Reproduce(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   long scenarios = 0;
   for (auto _ : state) {
-    const reproduction::Reproduction r = reproduction::ComputeReproduction(25, threads);
+    const paper::Reproduction r = reproduction::ComputeReproduction(25, threads);
     scenarios = r.scenarios;
     benchmark::DoNotOptimize(r);
   }

@@ -41,13 +41,12 @@ add_library(swingplate_cli STATIC
   sweep_command.cc
   jobs_command.cc
   paper_figures.cc
-  reproduction_report.cc
   reproduce_command.cc
   info_command.cc
   health_command.cc
 )
 target_include_directories(swingplate_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(swingplate_cli PUBLIC swingplate_proto swingplate_health_proto gRPC::grpc++
+target_link_libraries(swingplate_cli PUBLIC swingplate_proto swingplate_health_proto swingplate_paper gRPC::grpc++
                       Threads::Threads)
 target_compile_options(swingplate_cli PRIVATE ${SWINGPLATE_WARNINGS})
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <thread>
 
-#include "reproduction/figure_report.h"
+#include "common/paper/reproduction_report.h"
 #include "reproduction/paper_figures.h"
 
 namespace {
@@ -76,14 +76,14 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "swingplate-reproduce: --threads must be in 1..256\n");
     return 2;
   }
-  const swingplate::reproduction::Reproduction rep = swingplate::reproduction::ComputeReproduction(points, threads);
-  std::fputs(swingplate::reproduction::ToText(rep).c_str(), stdout);
+  const swingplate::paper::Reproduction rep = swingplate::reproduction::ComputeReproduction(points, threads);
+  std::fputs(swingplate::paper::ToText(rep).c_str(), stdout);
 
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
-  if (!WriteFile(out / "reproduction.json", swingplate::reproduction::ToJson(rep)) ||
-      !WriteFile(out / "reproduction.md", swingplate::reproduction::ToMarkdown(rep)) ||
-      !WriteFile(out / "figure4.csv", swingplate::reproduction::Figure4Csv(rep))) {
+  if (!WriteFile(out / "reproduction.json", swingplate::paper::ToJson(rep)) ||
+      !WriteFile(out / "reproduction.md", swingplate::paper::ToMarkdown(rep)) ||
+      !WriteFile(out / "figure4.csv", swingplate::paper::Figure4Csv(rep))) {
     std::fprintf(stderr, "swingplate-reproduce: cannot write into %s\n", out.c_str());
     return 1;
   }

@@ -1,12 +1,11 @@
-#include "reproduction/figure_report.h"
+#include "common/paper/reproduction_report.h"
 
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
-#include "solver/summary.h"
 
-namespace swingplate::reproduction {
+namespace swingplate::paper {
 namespace {
 
 std::string Number(double v, int digits = 6) {
@@ -31,8 +30,6 @@ std::string Difference(double computed, double paper) {
   return Number(std::abs(d) <= 1e-12 * std::max(1.0, std::abs(paper)) ? 0.0 : d, 3);
 }
 
-const char* PresetKey(int p) { return p == 0 ? "paper_reproduction" : "as_printed"; }
-
 std::string Verdict(const FigureRow& r, int p) {
   if (r.tolerance <= 0.0) return "info";
   return r.Within(p) ? "ok" : "DIFFERS";
@@ -48,10 +45,10 @@ void CurvesJson(std::ostringstream& o, const std::vector<Figure4Curve>& curves) 
     for (size_t i = 0; i < c.stiffness.size(); ++i) o << (i ? ", " : "") << Number(c.stiffness[i]);
     o << "]";
     for (int p = 0; p < kPresets; ++p) {
-      o << ", \"" << PresetKey(p) << "\": {\"delta_phi1_percent\": [";
+      o << ", \"" << PresetName(p) << "\": {\"delta_phi1_percent\": [";
       for (size_t i = 0; i < c.delta_phi1[p].size(); ++i) o << (i ? ", " : "") << Number(c.delta_phi1[p][i], 8);
       o << "], \"status\": [";
-      for (size_t i = 0; i < c.status[p].size(); ++i) o << (i ? ", " : "") << Quote(std::string(RunStatusName(c.status[p][i])));
+      for (size_t i = 0; i < c.status[p].size(); ++i) o << (i ? ", " : "") << Quote(c.status[p][i]);
       o << "]}";
     }
     o << "}";
@@ -70,7 +67,7 @@ std::string ToJson(const Reproduction& r) {
       << ", \"condition\": " << Quote(row.condition) << ", \"unit\": " << Quote(row.unit)
       << ", \"paper\": " << Number(row.paper, 9) << ", \"tolerance\": " << Number(row.tolerance);
     for (int p = 0; p < kPresets; ++p) {
-      o << ", \"" << PresetKey(p) << "\": {\"computed\": " << Number(row.computed[p], 9)
+      o << ", \"" << PresetName(p) << "\": {\"computed\": " << Number(row.computed[p], 9)
         << ", \"difference\": " << Difference(row.computed[p], row.paper) << ", \"verdict\": " << Quote(Verdict(row, p))
         << "}";
     }
@@ -117,8 +114,8 @@ std::string Figure4Csv(const Reproduction& r) {
       const Figure4Curve& c = (*curves)[k];
       for (int p = 0; p < kPresets; ++p) {
         for (size_t i = 0; i < c.stiffness.size(); ++i) {
-          o << name << "," << k + 1 << "," << PresetKey(p) << "," << Number(c.stiffness[i], 10) << ","
-            << Number(c.delta_phi1[p][i], 10) << "," << RunStatusName(c.status[p][i]) << "\n";
+          o << name << "," << k + 1 << "," << PresetName(p) << "," << Number(c.stiffness[i], 10) << ","
+            << Number(c.delta_phi1[p][i], 10) << "," << c.status[p][i] << "\n";
         }
       }
     }
@@ -126,7 +123,7 @@ std::string Figure4Csv(const Reproduction& r) {
   return o.str();
 }
 
-std::string ToText(const Reproduction& r) {
+std::string ToText(const Reproduction& r, const std::string& suffix) {
   std::ostringstream o;
   char line[512];
   std::snprintf(line, sizeof line, "%-4s %-46s %-44s %12s %12s %10s %12s %10s  %s\n", "item", "quantity", "condition",
@@ -139,9 +136,9 @@ std::string ToText(const Reproduction& r) {
                   row.tolerance > 0 ? (Verdict(row, 0) + " / " + Verdict(row, 1)).c_str() : "info");
     o << line;
   }
-  std::snprintf(line, sizeof line, "%ld scenarios in %.2f s\n", r.scenarios, r.wall_seconds);
+  std::snprintf(line, sizeof line, "%ld scenarios in %.2f s%s\n", r.scenarios, r.wall_seconds, suffix.c_str());
   o << line;
   return o.str();
 }
 
-}  // namespace swingplate::reproduction
+}  // namespace swingplate::paper

@@ -3,11 +3,12 @@
 # proxy sits between a sweep and the solvers.
 #
 # Sizing (bench/deploy/sweep_throughput.py, docker/README.md): a solve is
-# CPU-bound, one worker thread per core, about 400 Figure-4 scenarios/s per
-# core; a replica stays near 20 MiB RSS under sweeps (histories streamed to
-# clients add at most a few 4 MiB messages per call). Requests = limits for
-# CPU (Guaranteed QoS: the solver's speed is predictable), and the worker
-# count follows the CPU limit, not the node's core count.
+# CPU-bound, one worker thread per core, 1.7 ms of CPU per Figure-4 scenario
+# (about 600/s per core); a replica stays near 20 MiB RSS under sweeps
+# (histories streamed to clients add at most a few 4 MiB messages per call).
+# Requests = limits for CPU (Guaranteed QoS: the solver's speed is
+# predictable), and the worker count follows the CPU limit, not the node's
+# core count.
 apiVersion: apps/v1
 kind: Deployment
 metadata:

@@ -10,8 +10,9 @@
 #   kubectl wait --for=condition=complete --timeout=1h job/swingplate-sweep-100k
 #
 # The sweep: Dl = -0.1..+0.1 mm (100 values) x c = 5e7..6.5e8 N/m (1000),
-# D = 0.1, paper_reproduction, one semicycle each (~2.5 ms of CPU per point:
-# about 45 s on 3 replicas x 2 cores).
+# D = 0.1, paper_reproduction, one semicycle each (1.7 ms of server CPU per
+# point: about 30 s on 3 replicas x 2 cores; the client needs about 0.3 ms of
+# CPU per point).
 apiVersion: v1
 kind: PersistentVolumeClaim
 metadata:
@@ -67,7 +68,7 @@ spec:
               value: dns:///swingplate.$(POD_NAMESPACE).svc.cluster.local:50051
           resources: &client-resources
             requests:
-              cpu: 500m
+              cpu: "1"
               memory: 256Mi
             limits:
               memory: 1Gi

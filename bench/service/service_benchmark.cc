@@ -55,8 +55,11 @@ double Best(int repeat, F&& f) {
   return best;
 }
 
+// The server under test: in-process (`threads` workers), or an external
+// swingplate-server at `target` (host:port) so that it can be profiled alone.
 class Server {
  public:
+  explicit Server(std::string target) : target_(std::move(target)) {}
   explicit Server(unsigned threads) {
     char pattern[] = "/tmp/swingplate-bench-XXXXXX";
     dir_ = mkdtemp(pattern);
@@ -70,8 +73,10 @@ class Server {
       std::exit(1);
     }
     server_ = std::move(started).value();
+    target_ = "127.0.0.1:" + std::to_string(server_->port());
   }
   ~Server() {
+    if (!server_) return;
     server_->Shutdown(std::chrono::milliseconds(0));
     server_.reset();
     std::filesystem::remove_all(dir_);
@@ -81,11 +86,12 @@ class Server {
     args.SetMaxReceiveMessageSize(64 << 20);
     // A separate channel per stub: separate connections, as separate clients.
     args.SetInt("bench.channel", next_channel_++);
-    return v1::SimulationService::NewStub(grpc::CreateCustomChannel(
-        "127.0.0.1:" + std::to_string(server_->port()), grpc::InsecureChannelCredentials(), args));
+    return v1::SimulationService::NewStub(
+        grpc::CreateCustomChannel(target_, grpc::InsecureChannelCredentials(), args));
   }
 
  private:
+  std::string target_;
   std::string dir_;
   std::unique_ptr<sp::service::SwingplateServer> server_;
   mutable int next_channel_ = 0;
@@ -126,12 +132,16 @@ std::pair<double, double> LibrarySolve(const v1::Scenario& message, int repeat) 
   return {bare, sink};
 }
 
-// Streams the scenario with all channels; returns {seconds, samples}.
+// Streams the scenario (all channels unless `channels` are given); returns
+// {seconds, samples}. `skip` = resume_from_sample.
 std::pair<double, uint64_t> Stream(v1::SimulationService::Stub& stub, const v1::Scenario& scenario,
-                                   uint32_t batch_size) {
+                                   uint32_t batch_size, std::vector<std::string> channels = {},
+                                   uint64_t skip = 0) {
   v1::SimulateRequest request;
   *request.mutable_scenario() = scenario;
   request.set_batch_size(batch_size);
+  request.set_resume_from_sample(skip);
+  for (const std::string& c : channels) request.mutable_history()->add_channels(c);
   uint64_t samples = 0;
   const auto t0 = Clock::now();
   grpc::ClientContext context;
@@ -174,12 +184,29 @@ void StreamingBenchmarks(const Server& server, unsigned threads) {
       std::printf(
           "simulate  workers=%u %-36s batch=%4u  stream %8.2f ms  %5.2f M samples/s  %5.0f MB/s  "
           "library %7.2f ms (with sink %7.2f)  wall overhead %+5.1f %%  "
-          "cpu (server+client) %7.2f ms = %+5.1f %%\n",
+          "cpu (this process) %7.2f ms = %+5.1f %%\n",
           threads, c.name, batch, stream * 1e3, samples / stream / 1e6,
           samples * 39.0 * 8 / stream / 1e6, bare * 1e3, sink * 1e3, (stream / sink - 1) * 100,
           cpu * 1e3, (cpu / sink - 1) * 100);
     }
   }
+}
+
+// Where the fixed cost of a short stream goes: the same run with no samples
+// sent (resumed past its end), with one channel, and with all channels.
+void StreamBreakdown(const Server& server, unsigned threads) {
+  auto stub = server.Stub();
+  const v1::Scenario scenario = PaperScenario();
+  double none = 1e300, one = 1e300, all = 1e300;
+  for (int r = 0; r < 30; ++r) {
+    none = std::min(none, Stream(*stub, scenario, 1024, {"t"}, 1u << 30).first);
+    one = std::min(one, Stream(*stub, scenario, 1024, {"t"}).first);
+    all = std::min(all, Stream(*stub, scenario, 1024).first);
+  }
+  std::printf(
+      "simulate  workers=%u paper semicycle breakdown: no samples %.2f ms, 1 channel %.2f ms, 39 channels "
+      "%.2f ms\n",
+      threads, none * 1e3, one * 1e3, all * 1e3);
 }
 
 void EvaluateBenchmarks(const Server& server, unsigned threads) {
@@ -249,19 +276,26 @@ void SweepBenchmarks(const Server& server, unsigned threads) {
 
 }  // namespace
 
-// Optional argument: one of "simulate", "evaluate", "figure4" runs only that part.
+// Arguments: [simulate|evaluate|figure4|all] [host:port of an external server]
 int main(int argc, char** argv) {
-  const std::string only = argc > 1 ? argv[1] : "";
+  const std::string only = argc > 1 && std::string(argv[1]) != "all" ? argv[1] : "";
   // As swingplate-server does (toolchain.md section 4).
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
   mallopt(M_MMAP_THRESHOLD, 8 << 20);
   sp::service::SetLogLevel(sp::service::LogLevel::kError);
   std::printf("machine: %u hardware threads\n", std::thread::hardware_concurrency());
-  for (unsigned threads : {1u, 2u}) {
-    Server server(threads);
-    if (only.empty() || only == "simulate") StreamingBenchmarks(server, threads);
+  auto run = [&](const Server& server, unsigned threads) {
+    if (only.empty() || only == "simulate") {
+      StreamingBenchmarks(server, threads);
+      StreamBreakdown(server, threads);
+    }
     if (only.empty() || only == "evaluate") EvaluateBenchmarks(server, threads);
     if (only.empty() || only == "figure4") SweepBenchmarks(server, threads);
+  };
+  if (argc > 2) {
+    run(Server(std::string(argv[2])), 0);  // workers=0: as the external server was started
+    return 0;
   }
+  for (unsigned threads : {1u, 2u}) run(Server(threads), threads);
   return 0;
 }

@@ -1,8 +1,8 @@
 #include "service/column_batch.h"
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
-#include <string>
 #include <utility>
 
 namespace swingplate::service {
@@ -25,48 +25,54 @@ void StoreLittleEndian(const double* values, size_t n, char* out) {
 }  // namespace
 
 ColumnBatch::ColumnBatch(std::vector<int> channels, uint32_t capacity)
-    : channels_(std::move(channels)), capacity_(capacity), columns_(channels_.size()) {
-  for (auto& column : columns_) column.resize(capacity_);
+    : channels_(std::move(channels)), capacity_(std::max(1u, capacity)) {
+  wire_.resize(size_t{capacity_} * channels_.size() * sizeof(double));
 }
 
 void ColumnBatch::Append(const SampleValues& sample) {
-  if (capacity_ == 0) {
-    for (size_t c = 0; c < channels_.size(); ++c) {
-      columns_[c].push_back(sample[static_cast<size_t>(channels_[c])]);
-    }
-  } else {
-    for (size_t c = 0; c < channels_.size(); ++c) {
-      columns_[c][count_] = sample[static_cast<size_t>(channels_[c])];
-    }
+  char* out = wire_.data() + size_t{count_} * sizeof(double);
+  const size_t column_bytes = size_t{capacity_} * sizeof(double);
+  for (size_t c = 0; c < channels_.size(); ++c) {
+    StoreLittleEndian(&sample[static_cast<size_t>(channels_[c])], 1, out + c * column_bytes);
   }
   ++count_;
 }
 
-void ColumnBatch::Clear() {
-  count_ = 0;
-  if (capacity_ == 0) {
-    for (auto& column : columns_) column.clear();
+void ColumnBatch::MoveInto(v1::SampleBatch* batch) {
+  batch->set_count(count_);
+  if (count_ < capacity_) {
+    // Close the gaps: column c moves from offset c*capacity to c*count.
+    char* data = wire_.data();
+    for (size_t c = 1; c < channels_.size(); ++c) {
+      std::memmove(data + c * count_ * sizeof(double), data + c * capacity_ * sizeof(double),
+                   size_t{count_} * sizeof(double));
+    }
+    wire_.resize(size_t{count_} * channels_.size() * sizeof(double));
   }
+  batch->set_data(std::move(wire_));
+  wire_.clear();
+  wire_.resize(size_t{capacity_} * channels_.size() * sizeof(double));
+  count_ = 0;
 }
 
-void ColumnBatch::PackInto(v1::SampleBatch* batch, uint32_t stride) const {
+void PackColumns(const std::vector<std::vector<double>>& columns, uint32_t stride,
+                 v1::SampleBatch* batch) {
   if (stride == 0) stride = 1;
-  const uint32_t kept = count_ == 0 ? 0 : (count_ - 1) / stride + 1;
-  batch->set_count(kept);
+  const size_t count = columns.empty() ? 0 : columns.front().size();
+  const size_t kept = count == 0 ? 0 : (count - 1) / stride + 1;
+  batch->set_count(static_cast<uint32_t>(kept));
   std::string* data = batch->mutable_data();
-  data->resize(size_t{kept} * channels_.size() * sizeof(double));
+  data->resize(kept * columns.size() * sizeof(double));
   char* out = data->data();
-  std::vector<double> scratch;
-  for (size_t c = 0; c < channels_.size(); ++c) {
-    const double* column = columns_[c].data();
-    if (stride == 1) {
-      StoreLittleEndian(column, kept, out);
-    } else {
-      scratch.resize(kept);
-      for (uint32_t i = 0; i < kept; ++i) scratch[i] = column[size_t{i} * stride];
-      StoreLittleEndian(scratch.data(), kept, out);
+  std::vector<double> scratch(kept);
+  for (const std::vector<double>& column : columns) {
+    const double* values = column.data();
+    if (stride != 1) {
+      for (size_t i = 0; i < kept; ++i) scratch[i] = column[i * stride];
+      values = scratch.data();
     }
-    out += size_t{kept} * sizeof(double);
+    StoreLittleEndian(values, kept, out);
+    out += kept * sizeof(double);
   }
 }
 

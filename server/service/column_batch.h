@@ -1,14 +1,17 @@
-// ColumnBatch: accumulates samples of selected channels and packs them into a
-// SampleBatch's `data` as service.proto specifies: count * channels
-// little-endian IEEE-754 doubles, channel-major (column c occupies bytes
-// [8*c*count, 8*(c+1)*count)). Storage is allocated once (capacity samples);
-// appending never allocates. Capacity 0 means "grow as needed" (whole-run
-// histories of sweep points).
+// Columnar sample packing for SampleBatch.data as service.proto specifies:
+// count * channels little-endian IEEE-754 doubles, channel-major (column c
+// occupies bytes [8*c*count, 8*(c+1)*count)).
+//
+// ColumnBatch (streaming) writes each sample straight into a buffer laid out
+// as the wire format for `capacity` samples, so a full batch moves into its
+// message without a copy (a partial last batch is compacted in place).
+// PackColumns packs whole-run histories held as per-channel vectors.
 //
 // Thread safety: none; one owner at a time.
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "solver/channels.h"
@@ -22,21 +25,22 @@ class ColumnBatch {
 
   void Append(const SampleValues& sample);
   uint32_t count() const { return count_; }
-  bool full() const { return capacity_ > 0 && count_ == capacity_; }
-  size_t channel_count() const { return channels_.size(); }
-  // Bytes `data` will take for the current count.
-  uint64_t data_bytes() const { return uint64_t{count_} * channels_.size() * sizeof(double); }
+  bool full() const { return count_ == capacity_; }
+  void Clear() { count_ = 0; }
 
-  // Writes count and data (first_sample and sequence are the caller's).
-  // `stride` keeps every stride-th stored sample (further decimation).
-  void PackInto(v1::SampleBatch* batch, uint32_t stride = 1) const;
-  void Clear();
+  // Sets batch->count and batch->data (first_sample and sequence are the
+  // caller's) and leaves this batch empty.
+  void MoveInto(v1::SampleBatch* batch);
 
  private:
   std::vector<int> channels_;
   uint32_t capacity_;
   uint32_t count_ = 0;
-  std::vector<std::vector<double>> columns_;
+  std::string wire_;  // column c at doubles [c * capacity_, c * capacity_ + count_)
 };
+
+// Packs every `stride`-th value of equally long columns into `batch`.
+void PackColumns(const std::vector<std::vector<double>>& columns, uint32_t stride,
+                 v1::SampleBatch* batch);
 
 }  // namespace swingplate::service

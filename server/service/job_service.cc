@@ -166,7 +166,7 @@ grpc::ServerWriteReactor<v1::JobUpdate>* JobServiceImpl::WatchJob(grpc::Callback
                                                                  const v1::WatchJobRequest* request) {
   auto record = std::make_shared<CallRecord>("WatchJob", 0);
   WatchOutlet::Endpoints ends = WatchOutlet::Create(
-      env_->stream_queue_messages, [record](const grpc::Status& s) { record->Done(s); });
+      env_->stream_queue_messages, env_->writer, [record](const grpc::Status& s) { record->Done(s); });
   auto call = std::make_shared<WatchCall>(manager_, env_, request->job_id(), request->from_index(),
                                           ends.outlet);
   call->Start();

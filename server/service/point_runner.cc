@@ -5,6 +5,7 @@
 
 #include "convert/scenario_conversion.h"
 #include "service/column_batch.h"
+#include "solver/simulation.h"
 #include "service/rpc_errors.h"
 #include "service/scenario_run.h"
 
@@ -18,23 +19,26 @@ constexpr uint64_t kPointOverheadBytes = 16 << 10;
 class HistoryRecorder final : public SampleSink {
  public:
   HistoryRecorder(const std::vector<int>& channels, uint32_t stride)
-      : batch_(channels, 0), stride_(stride) {}
+      : channels_(channels), columns_(channels.size()), stride_(stride) {}
   void OnSample(long index, const SampleValues& sample) override {
     ++total_;
-    if (truncated_ || static_cast<uint64_t>(index) % stride_ != 0) return;
-    if ((uint64_t{batch_.count()} + 1) * batch_.channel_count() > kMaxRecordedValues) {
+    if (truncated_ || columns_.empty() || static_cast<uint64_t>(index) % stride_ != 0) return;
+    if ((columns_.front().size() + 1) * columns_.size() > kMaxRecordedValues) {
       truncated_ = true;
-      batch_.Clear();
+      columns_.assign(columns_.size(), {});
       return;
     }
-    batch_.Append(sample);
+    for (size_t c = 0; c < channels_.size(); ++c) {
+      columns_[c].push_back(sample[static_cast<size_t>(channels_[c])]);
+    }
   }
   uint64_t total() const { return total_; }
   bool truncated() const { return truncated_; }
-  const ColumnBatch& batch() const { return batch_; }
+  const std::vector<std::vector<double>>& columns() const { return columns_; }
 
  private:
-  ColumnBatch batch_;
+  const std::vector<int>& channels_;
+  std::vector<std::vector<double>> columns_;
   uint32_t stride_;
   uint64_t total_ = 0;
   bool truncated_ = false;
@@ -96,7 +100,7 @@ grpc::Status RunPoint(const SweepPlan& plan, uint64_t index, const PointOptions&
   history->set_decimation(k);
   v1::SampleBatch* samples = history->mutable_samples();
   if (!recorder.truncated()) {
-    recorder.batch().PackInto(samples, k / record_stride);
+    PackColumns(recorder.columns(), k / record_stride, samples);
   } else {
     const uint64_t bytes = DecimatedCount(recorder.total(), k) * layout.channels.size() * 8;
     if (layout.max_samples == 0 || bytes + kPointOverheadBytes > options.limits.max_message_bytes) {
@@ -104,7 +108,7 @@ grpc::Status RunPoint(const SweepPlan& plan, uint64_t index, const PointOptions&
     }
     HistoryRecorder again(layout.channels, k);
     *result->mutable_summary() = RunToSummary(*scenario, message.label(), stop, &again);
-    again.batch().PackInto(samples);
+    PackColumns(again.columns(), 1, samples);
   }
   const uint64_t bytes = samples->data().size();
   if (bytes + kPointOverheadBytes > options.limits.max_message_bytes) {

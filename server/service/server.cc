@@ -48,6 +48,8 @@ Result<std::unique_ptr<SwingplateServer>> SwingplateServer::Start(const ServerOp
   s->store_ = std::move(store).value();
   s->pool_ = std::make_unique<WorkerPool>(options.threads);
   s->control_ = std::make_unique<WorkerPool>(1);
+  s->writer_ = std::make_unique<WorkerPool>(1);
+  s->env_.writer = s->writer_.get();
   s->env_.pool = s->pool_.get();
   s->env_.control = s->control_.get();
   s->env_.limits = options.limits;
@@ -70,6 +72,7 @@ Result<std::unique_ptr<SwingplateServer>> SwingplateServer::Start(const ServerOp
     s->jobs_->Pause();
     s->pool_->Stop();
     s->control_->Stop();
+    s->writer_->Stop();
     return Status::FailedPrecondition("cannot listen on " + options.listen);
   }
   if (Status resumed = s->jobs_->ResumeUnfinished(); !resumed.ok()) {
@@ -94,6 +97,7 @@ void SwingplateServer::Shutdown(std::chrono::milliseconds grace,
   server_->Shutdown(std::chrono::system_clock::now() + grace);
   pool_->Stop();
   control_->Stop();
+  writer_->Stop();
   Log(LogLevel::kInfo, "stopped", {});
 }
 

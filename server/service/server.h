@@ -63,6 +63,7 @@ class SwingplateServer {
   std::unique_ptr<SqliteJobStore> store_;
   std::unique_ptr<WorkerPool> pool_;
   std::unique_ptr<WorkerPool> control_;
+  std::unique_ptr<WorkerPool> writer_;
   ServiceEnvironment env_;
   std::unique_ptr<JobManager> jobs_;
   std::unique_ptr<SimulationServiceImpl> simulation_;

@@ -1,9 +1,11 @@
 // ServiceEnvironment: what every handler shares: the worker pool, the limits
 // and the streaming tunables. Owned by the server (server.h), outlives all calls.
 //
-// Two pools: `pool` (one thread per core) runs the solves; `control` (one
+// Three pools: `pool` (one thread per core) runs the solves; `control` (one
 // thread) runs short non-solve work that must not wait behind long solves in
-// the FIFO: job submission (validation, store writes) and job-watch reads.
+// the FIFO: job submission (validation, store writes) and job-watch reads;
+// `writer` (one thread) starts the stream writes that producers initiate, so
+// serialization and socket syscalls overlap with the solves.
 //
 // Thread safety: read-only after construction (the pool is itself thread-safe).
 #pragma once
@@ -19,6 +21,7 @@ namespace swingplate::service {
 struct ServiceEnvironment {
   WorkerPool* pool = nullptr;
   WorkerPool* control = nullptr;
+  WorkerPool* writer = nullptr;
   ServiceLimits limits;
   // Messages a stream may queue ahead of its reader (plus a forced tail of at
   // most a few): memory per stream <= this many batches.

@@ -116,7 +116,7 @@ class SimulateCall : public std::enable_shared_from_this<SimulateCall> {
     v1::SimulateResponse summary;
     *summary.mutable_summary() = convert::ToMessage(*result);
     summary.mutable_summary()->set_label(label_);
-    outlet_->Push(std::move(summary), /*force=*/true);
+    outlet_->Push(std::move(summary), /*force=*/true, /*defer_write=*/false);
     outlet_->Close(grpc::Status::OK);
   }
 
@@ -187,18 +187,20 @@ class SimulateCall : public std::enable_shared_from_this<SimulateCall> {
     v1::SampleBatch* batch = response.mutable_batch();
     batch->set_sequence(sequence_);
     batch->set_first_sample(next_sample_);
-    batch_.PackInto(batch);
-    if (!Emit(std::move(response), force)) return false;
+    const uint32_t count = batch_.count();
+    batch_.MoveInto(batch);
+    if (!Emit(std::move(response), force)) return false;  // the samples are recomputed on resume
     ++sequence_;
-    next_sample_ += batch_.count();
-    batch_.Clear();
+    next_sample_ += count;
     return true;
   }
 
   // Pushes, waiting a little for a slow reader; false (with outcome_ set)
   // when the call was cancelled or the reader is stalled.
   bool Emit(v1::SimulateResponse response, bool force) {
-    if (force) return outlet_->Push(std::move(response), true) || Cancelled();
+    // The forced tail (last batch, summary) is written from this thread: the
+    // run is over, a hand-off would only add latency.
+    if (force) return outlet_->Push(std::move(response), true, /*defer_write=*/false) || Cancelled();
     while (!outlet_->Push(std::move(response), false)) {
       if (outlet_->cancelled()) return Cancelled();
       if (!outlet_->WaitForSpace(env_.park_after)) {
@@ -254,7 +256,7 @@ grpc::ServerWriteReactor<v1::SimulateResponse>* StartSimulate(grpc::CallbackServ
   (void)context;
   auto record = std::make_shared<CallRecord>("Simulate", 1);
   Outlet::Endpoints ends = Outlet::Create(
-      env.stream_queue_messages, [record](const grpc::Status& s) { record->Done(s); });
+      env.stream_queue_messages, env.writer, [record](const grpc::Status& s) { record->Done(s); });
 
   Violations violations;
   Result<Scenario> scenario = convert::ResolveScenario(request.scenario());

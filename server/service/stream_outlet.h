@@ -12,6 +12,11 @@
 // the queue to half its capacity, or the call was cancelled (the producer then
 // sees cancelled() and calls Close()).
 //
+// Writes started by a producer's Push (the queue was empty and no write in
+// flight) are handed to the `writer` pool, so that serialization and the
+// socket syscalls do not run on the solver's worker; writes chained from
+// OnWriteDone() start on the gRPC thread that completed the previous one.
+//
 // Lifetime: Create() returns the reactor for the handler to hand to gRPC and
 // a shared_ptr the producer keeps. The reactor deletes itself in OnDone(); the
 // outlet never touches it after Finish() (the decision to write or finish is
@@ -35,6 +40,7 @@
 #include <utility>
 
 #include "service/stream_gauges.h"
+#include "service/worker_pool.h"
 
 namespace swingplate::service {
 
@@ -50,8 +56,9 @@ class StreamOutlet {
     std::shared_ptr<StreamOutlet> outlet;  // the producer's side
   };
 
-  static Endpoints Create(size_t capacity, DoneCallback on_done) {
-    std::shared_ptr<StreamOutlet> outlet(new StreamOutlet(capacity, std::move(on_done)));
+  // `writer` may be null (writes then start on the producer's thread).
+  static Endpoints Create(size_t capacity, WorkerPool* writer, DoneCallback on_done) {
+    std::shared_ptr<StreamOutlet> outlet(new StreamOutlet(capacity, writer, std::move(on_done)));
     auto* reactor = new OutletReactor(outlet);
     outlet->reactor_ = reactor;
     return {reactor, outlet};
@@ -59,8 +66,9 @@ class StreamOutlet {
 
   // Queues `message` (moved from only when accepted). Without `force` it is
   // refused (false) when the queue is full; it is always refused after
-  // cancellation or Close().
-  bool Push(Response&& message, bool force = false) {
+  // cancellation or Close(). A write it starts goes to the writer pool unless
+  // `defer_write` is false (a producer with nothing left to compute).
+  bool Push(Response&& message, bool force = false, bool defer_write = true) {
     Action action;
     {
       std::lock_guard<std::mutex> lock(mu_);
@@ -71,7 +79,7 @@ class StreamOutlet {
       high_water_ = std::max(high_water_, queue_.size());
       action = AdvanceLocked();
     }
-    Perform(std::move(action));
+    Perform(std::move(action), defer_write);
     return true;
   }
 
@@ -164,8 +172,8 @@ class StreamOutlet {
     std::function<void()> cancel_hook;
   };
 
-  StreamOutlet(size_t capacity, DoneCallback on_done)
-      : capacity_(std::max<size_t>(1, capacity)), on_done_(std::move(on_done)) {}
+  StreamOutlet(size_t capacity, WorkerPool* writer, DoneCallback on_done)
+      : capacity_(std::max<size_t>(1, capacity)), writer_(writer), on_done_(std::move(on_done)) {}
 
   // Decides the next step; only one of "write" and "finish" can be chosen, and
   // never while a write is in flight.
@@ -202,8 +210,16 @@ class StreamOutlet {
                                          std::memory_order_relaxed);
   }
 
-  void Perform(Action action) {
-    if (action.write != nullptr) reactor_->StartWrite(action.write);
+  void Perform(Action action, bool defer_write = false) {
+    if (action.write != nullptr) {
+      // The reactor stays alive: no Finish() until this write's OnWriteDone().
+      Reactor* reactor = reactor_;
+      const Response* message = action.write;
+      if (!defer_write || writer_ == nullptr ||
+          !writer_->Submit([reactor, message] { reactor->StartWrite(message); })) {
+        reactor->StartWrite(message);
+      }
+    }
     if (action.finish) reactor_->Finish(*action.finish);
     if (action.resume) action.resume();
     if (action.cancel_hook) action.cancel_hook();
@@ -240,6 +256,7 @@ class StreamOutlet {
   }
 
   const size_t capacity_;
+  WorkerPool* const writer_;
   DoneCallback on_done_;
   Reactor* reactor_ = nullptr;
 

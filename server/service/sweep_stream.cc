@@ -134,7 +134,7 @@ grpc::ServerWriteReactor<v1::SweepResponse>* StartRunSweep(grpc::CallbackServerC
                                                           const ServiceEnvironment& env) {
   auto record = std::make_shared<CallRecord>("RunSweep", 0);
   Outlet::Endpoints ends = Outlet::Create(
-      env.stream_queue_messages, [record](const grpc::Status& s) { record->Done(s); });
+      env.stream_queue_messages, env.writer, [record](const grpc::Status& s) { record->Done(s); });
   SweepPlan plan;
   if (grpc::Status s = SweepPlan::Build(request.sweep(), "sweep", env.limits, &plan); !s.ok()) {
     ends.outlet->Close(s);

@@ -83,17 +83,23 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--max-simulated-time", limits.max_simulated_time_s,
                  "longest simulated time of a scenario [s]")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   app.add_option("--max-sweep-points", limits.max_sweep_points, "points of one sweep or job")
       ->capture_default_str();
   app.add_option("--max-concurrent-jobs", limits.max_concurrent_jobs, "jobs queued or running at once")
       ->capture_default_str();
   app.add_option("--max-message-bytes", limits.max_message_bytes, "largest message sent or accepted")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(uint64_t{64} << 10, uint64_t{INT32_MAX}));
   app.add_option("--max-scenarios-per-evaluate", limits.max_scenarios_per_evaluate,
                  "solver runs per Evaluate call (2 more per sensitivity parameter)")
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // --help is 0; every usage error is 2
+  }
 
   auto level = swingplate::service::ParseLogLevel(log_level);
   if (!level.ok()) {

@@ -8,7 +8,7 @@ if(NOT package_dir OR NOT TARGET swingplate-server OR NOT TARGET swingplate)
   return()
 endif()
 set(env
-  PYTHONPATH=${package_dir}/src
+  PYTHONPATH=${package_dir}/src:${PROJECT_SOURCE_DIR}/tests/pytest_support
   PYTHONDONTWRITEBYTECODE=1
   SWINGPLATE_SERVER=$<TARGET_FILE:swingplate-server>
   SWINGPLATE_CLI=$<TARGET_FILE:swingplate>)

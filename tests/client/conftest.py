@@ -7,6 +7,7 @@ import subprocess
 import pytest
 
 import swingplate
+from server_fixtures import server, start_server  # noqa: F401 (fixture and helper for the tests)
 
 CLI = os.environ.get("SWINGPLATE_CLI", "swingplate")
 
@@ -17,18 +18,6 @@ def run_cli(*args, target=None, check=None, timeout=120):
     if check is not None:
         assert done.returncode == check, f"{command}: exit {done.returncode}\n{done.stdout}\n{done.stderr}"
     return done
-
-
-def start_server(tmp_path, name="server", args=()):
-    return swingplate.LocalServer(os.environ.get("SWINGPLATE_SERVER"), db=str(tmp_path / f"{name}.db"),
-                                  args=args).start()
-
-
-@pytest.fixture(scope="module")
-def server(tmp_path_factory):
-    s = start_server(tmp_path_factory.mktemp("server"))
-    yield s
-    s.close()
 
 
 @pytest.fixture()

@@ -10,7 +10,7 @@ if(NOT package_dir OR NOT TARGET swingplate-server)
   return()
 endif()
 set(env
-  PYTHONPATH=${package_dir}/src
+  PYTHONPATH=${package_dir}/src:${PROJECT_SOURCE_DIR}/tests/pytest_support
   PYTHONDONTWRITEBYTECODE=1
   SWINGPLATE_SERVER=$<TARGET_FILE:swingplate-server>
   SWINGPLATE_PACKAGE_DIR=${package_dir})

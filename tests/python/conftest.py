@@ -1,27 +1,15 @@
 """Fixtures: a real swingplate-server process on a free loopback port
 (`LISTENING <port>` read from its stdout), torn down after the tests, and
 clients connected to it. The binary comes from $SWINGPLATE_SERVER."""
-import os
 
 import pytest
 
 import swingplate
+from server_fixtures import server, start_server  # noqa: F401 (fixture and helper for the tests)
 
 PAPER = {"preset": "paper_reproduction"}
 # MODEL.md item 3/4: c = 5e8, Dl = +0.1 mm, D = 0.1.
 ITEM3 = {"preset": "paper_reproduction", "model": {"stiffness_n_per_m": 5e8, "delta_l_m": 1e-4, "damping_factor": 0.1}}
-
-
-def start_server(tmp_path, name="server", args=()):
-    return swingplate.LocalServer(os.environ.get("SWINGPLATE_SERVER"), db=str(tmp_path / f"{name}.db"),
-                                  args=args).start()
-
-
-@pytest.fixture(scope="module")
-def server(tmp_path_factory):
-    s = start_server(tmp_path_factory.mktemp("server"))
-    yield s
-    s.close()
 
 
 @pytest.fixture(scope="module")

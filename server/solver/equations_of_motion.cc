@@ -10,6 +10,30 @@ EquationsOfMotion::EquationsOfMotion(const Parameters& p, const SolverOptions& o
       law_(FrictionLaw::FromParameters(p)),
       solver_(law_, options.friction_method, options.friction_tolerance, options.friction_max_iterations) {
   previous_magnitudes_ = law_.torque;  // the paper's M[0] = M_j0
+  // Stages sit at fixed offsets only with a fixed step.
+  predict_ = options.integrator == IntegratorKind::kRungeKutta4;
+}
+
+Vector6 EquationsOfMotion::PredictedMagnitudes() const {
+  if (!predict_ || stage_ >= kStageSlots) return previous_magnitudes_;
+  const Vector6* d = change_[stage_];
+  switch (changes_known_[stage_]) {
+    case 0: return previous_magnitudes_;
+    case 1: return previous_magnitudes_ + d[0];
+    case 2: return previous_magnitudes_ + 2.0 * d[0] - d[1];
+    default: return previous_magnitudes_ + 3.0 * (d[0] - d[1]) + d[2];
+  }
+}
+
+void EquationsOfMotion::RecordMagnitudes(const Vector6& magnitudes) {
+  if (predict_ && stage_ < kStageSlots) {
+    Vector6* d = change_[stage_];
+    d[2] = d[1];
+    d[1] = d[0];
+    d[0] = magnitudes - previous_magnitudes_;
+    changes_known_[stage_] = std::min(changes_known_[stage_] + 1, 3);
+  }
+  previous_magnitudes_ = magnitudes;
 }
 
 FrictionOutcome EquationsOfMotion::Evaluate(const State& y, State* dydt, bool compute_angles) {
@@ -23,17 +47,19 @@ FrictionOutcome EquationsOfMotion::Evaluate(const State& y, State* dydt, bool co
   }
   eval_.signs = FrictionSigns(eval_.kinematics.theta_rate);
   if (eval_.signs != step_signs_) signs_changed_in_step_ = true;
-  const Vector6 start = eval_.signs.cwiseProduct(previous_magnitudes_);
+  const Vector6 start = eval_.signs.cwiseProduct(PredictedMagnitudes());
   solver_.Solve(eval_.loads, eval_.signs, start, &eval_.friction);
   ++evaluations_;
   iterations_ += eval_.friction.iterations;
   max_iterations_ = std::max(max_iterations_, eval_.friction.iterations);
   if (eval_.friction.outcome != FrictionOutcome::kConverged) return eval_.friction.outcome;
-  previous_magnitudes_ = eval_.friction.torques.cwiseAbs();
-  // Magnitudes of hinges at rest (sign 0) carry no information: keep r|F| + M0.
+  Vector6 magnitudes = eval_.friction.torques.cwiseAbs();
+  // Magnitudes of hinges at rest (sign 0) carry no information: keep M0.
   for (int j = 0; j < 6; ++j) {
-    if (eval_.signs[j] == 0.0) previous_magnitudes_[j] = law_.torque[j];
+    if (eval_.signs[j] == 0.0) magnitudes[j] = law_.torque[j];
   }
+  RecordMagnitudes(magnitudes);
+  ++stage_;
   eval_.qddot = eval_.loads.qddot0 + eval_.loads.qddot_gain * eval_.friction.torques;  // eq 13
   dydt->head<3>() = qdot;
   dydt->segment<3>(3) = eval_.qddot;

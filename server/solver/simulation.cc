@@ -1,5 +1,6 @@
 #include "solver/simulation.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -48,19 +49,25 @@ Result<InitialState> ComputeInitialState(const Scenario& s) {
 namespace {
 
 // Collects the per-sample values the summary needs, within the measured
-// interval. Buffers are reserved once per run.
+// interval. The series live in per-thread buffers that keep their capacity
+// from run to run: optimisation loops and sweeps call Simulate thousands of
+// times, and a fresh reservation per run (20 s at h = 1e-3 is 0.8 MB) cost
+// page faults and heap trimming on every call. Buffers that grew past
+// kRetainedSamples are released at the end of the run.
 class SummaryRecorder {
  public:
-  explicit SummaryRecorder(size_t expected_samples) {
-    for (auto* v : {&time_, &phi1_}) v->reserve(expected_samples);
-    for (auto& v : member_) v.reserve(expected_samples);
-    flip_.reserve(expected_samples);
+  explicit SummaryRecorder(size_t expected_samples) : series_(ThreadSeries()) {
+    series_.Clear();
+    series_.Reserve(std::min(expected_samples, kRetainedSamples));
   }
+  ~SummaryRecorder() {
+    if (series_.time.capacity() > kRetainedSamples) series_ = Series{};
+  }
+  SummaryRecorder(const SummaryRecorder&) = delete;
+  SummaryRecorder& operator=(const SummaryRecorder&) = delete;
 
-  // `flip`: the step that produced this sample saw a friction sign change in
-  // one of its stages.
   void Add(const SampleValues& s, bool flip) {
-    if (time_.empty()) {
+    if (series_.time.empty()) {
       for (int c = kForceChannelFirst; c <= kForceChannelLast; ++c) {
         ForceStatistics& f = forces_[static_cast<size_t>(c - kForceChannelFirst)];
         f.min = f.max = s[c];
@@ -74,12 +81,12 @@ class SummaryRecorder {
       f.end = s[c];
     }
     max_phi1_dot_ = std::max(max_phi1_dot_, std::abs(s[kPhi1Dot]));
-    time_.push_back(s[kTime]);
-    phi1_.push_back(s[kPhi1]);
-    member_[0].push_back(s[kN2]);
-    member_[1].push_back(s[kN4]);
-    member_[2].push_back(s[kN6]);
-    flip_.push_back(flip ? 1 : 0);
+    series_.time.push_back(s[kTime]);
+    series_.phi1.push_back(s[kPhi1]);
+    series_.member[0].push_back(s[kN2]);
+    series_.member[1].push_back(s[kN4]);
+    series_.member[2].push_back(s[kN6]);
+    series_.flip.push_back(flip ? 1 : 0);
   }
 
   void Finish(Summary* out) const {
@@ -87,22 +94,40 @@ class SummaryRecorder {
     out->max_phi1_dot = max_phi1_dot_;
     // Reading 4: the end value is the last sample before the first step, in
     // the second half of the interval, whose stages saw a friction sign flip.
-    size_t end = time_.size();
-    for (size_t i = time_.size() / 2; i < time_.size(); ++i) {
-      if (flip_[i]) {
+    const size_t count = series_.time.size();
+    size_t end = count;
+    for (size_t i = count / 2; i < count; ++i) {
+      if (series_.flip[i]) {
         end = i;
         break;
       }
     }
-    for (size_t m = 0; m < 3; ++m) out->members[m] = AnalyzeMemberForce(time_, phi1_, member_[m], end);
+    for (size_t m = 0; m < 3; ++m) out->members[m] = AnalyzeMemberForce(series_.time, series_.phi1, series_.member[m], end);
   }
 
  private:
+  struct Series {
+    std::vector<double> time, phi1;
+    std::array<std::vector<double>, 3> member;
+    std::vector<char> flip;
+    void Clear() {
+      for (auto* v : {&time, &phi1, &member[0], &member[1], &member[2]}) v->clear();
+      flip.clear();
+    }
+    void Reserve(size_t n) {
+      for (auto* v : {&time, &phi1, &member[0], &member[1], &member[2]}) v->reserve(n);
+      flip.reserve(n);
+    }
+  };
+  static constexpr size_t kRetainedSamples = 1 << 16;
+  static Series& ThreadSeries() {
+    thread_local Series series;
+    return series;
+  }
+
+  Series& series_;
   std::array<ForceStatistics, kForceChannelLast - kForceChannelFirst + 1> forces_{};
   double max_phi1_dot_ = 0.0;
-  std::vector<double> time_, phi1_;
-  std::array<std::vector<double>, 3> member_;
-  std::vector<char> flip_;
 };
 
 RunStatus StatusOf(FrictionOutcome o) {

@@ -60,6 +60,9 @@ long AllocationsFor(double final_time, IntegratorKind integrator, FrictionMethod
 TEST(Allocation, NoAllocationPerStep) {
   for (IntegratorKind integrator : {IntegratorKind::kRungeKutta4, IntegratorKind::kDormandPrince45}) {
     for (FrictionMethod method : {FrictionMethod::kFixedPoint, FrictionMethod::kNewton}) {
+      // The summary's series buffers are per thread and kept between runs:
+      // the first run on a thread grows them, later ones reuse them.
+      AllocationsFor(0.1, integrator, method);
       const long short_run = AllocationsFor(0.2, integrator, method);
       const long long_run = AllocationsFor(0.4, integrator, method);
       EXPECT_EQ(short_run, long_run);

@@ -75,8 +75,15 @@ void LagrangeLoads(const Parameters& p, const Kinematics& k, AffineLoads* out) {
     out->qddot_gain.col(2 * i) = lambda3.col(i);
     out->qddot_gain.col(2 * i + 1) = lambda3.col(i) + a_inv.col(2);
   }
-  // Influence of M on the link angular accelerations: phiddot_k = phidd0_k + P_k M.
-  const Eigen::Matrix<double, 3, 6> phidd_gain = d_angle * out->qddot_gain;
+  // Influence of M on the link angular accelerations: phiddot_k = phidd0_k + P_k M,
+  // P = dphi Lambda, whose columns pair up like Lambda's: 3x3 products, not 3x6.
+  const Eigen::Matrix3d p_link = d_angle * lambda3;
+  const Eigen::Vector3d p_plate = d_angle * a_inv.col(2);
+  Eigen::Matrix<double, 3, 6> phidd_gain;
+  for (int i = 0; i < 3; ++i) {
+    phidd_gain.col(2 * i) = p_link.col(i);
+    phidd_gain.col(2 * i + 1) = p_link.col(i) + p_plate;
+  }
   const Eigen::Vector3d phidd0 = d_angle * out->qddot0;
 
   // Each link's moment balance about its ground hinge (eq 14 via the link's
@@ -92,7 +99,7 @@ void LagrangeLoads(const Parameters& p, const Kinematics& k, AffineLoads* out) {
   for (int i = 0; i < 3; ++i) {
     const LinkParameters& l = p.links[static_cast<size_t>(i)];
     const LinkKinematics& lk = k.links[static_cast<size_t>(i)];
-    const double io = HingeInertia(l), md = l.mass * l.com_distance, inv_l = 1.0 / lk.length;
+    const double io = HingeInertia(l), md = l.mass * l.com_distance, inv_l = lk.inverse_length;
     const double c_t = io * inv_l;
     coef[i] = Eigen::Vector4d(lk.w.y() * (md - c_t), lk.w.x() * (md - c_t), 0.0, c_t);
     direct[i] = Eigen::Vector4d(-lk.w.y(), -lk.w.x(), 0.0, 1.0) * inv_l;

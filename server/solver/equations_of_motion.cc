@@ -1,6 +1,7 @@
 #include "solver/equations_of_motion.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace swingplate {
 
@@ -36,10 +37,24 @@ void EquationsOfMotion::RecordMagnitudes(const Vector6& magnitudes) {
   previous_magnitudes_ = magnitudes;
 }
 
-FrictionOutcome EquationsOfMotion::Evaluate(const State& y, State* dydt, bool compute_angles) {
+FrictionOutcome EquationsOfMotion::Evaluate(const State& y, State* dydt, bool compute_angles, bool step_end) {
   const Eigen::Vector3d q = y.head<3>();
   const Eigen::Vector3d qdot = y.segment<3>(3);
-  EvaluateKinematics(params_, q, qdot, &eval_.kinematics, compute_angles);
+  AngleTrig trig;
+  const double d1 = q[0] - reference_phi1_, d7 = q[2] - reference_phi7_;
+  if (!step_end && have_reference_ && std::abs(d1) <= AngleTrig::kMaxIncrement &&
+      std::abs(d7) <= AngleTrig::kMaxIncrement) {
+    trig = reference_trig_.Advanced(d1, d7);
+  } else {
+    trig = AngleTrig::Of(q[0], q[2]);
+    if (step_end) {
+      reference_phi1_ = q[0];
+      reference_phi7_ = q[2];
+      reference_trig_ = trig;
+      have_reference_ = true;
+    }
+  }
+  EvaluateKinematics(params_, q, qdot, trig, &eval_.kinematics, compute_angles);
   if (formulation_ == DynamicsFormulation::kNewtonEuler) {
     NewtonEulerLoads(params_, eval_.kinematics, &eval_.loads);
   } else {

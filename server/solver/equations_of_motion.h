@@ -50,7 +50,13 @@ class EquationsOfMotion {
   // Evaluates dy/dt at y. Returns the friction outcome; on kConverged `dydt` is
   // valid. With compute_angles the kinematics also carries phi3, phi5, theta
   // (for samples). The evaluation is kept in last().
-  FrictionOutcome Evaluate(const State& y, State* dydt, bool compute_angles);
+  //
+  // `step_end` marks the evaluation at the state a step ends in (the next
+  // step's start): its trig comes from libm and is the reference for the
+  // next step's stages, whose trig is advanced from it by the addition
+  // theorems (AngleTrig::Advanced; exact libm values at every step start, so
+  // nothing accumulates from step to step).
+  FrictionOutcome Evaluate(const State& y, State* dydt, bool compute_angles, bool step_end = true);
 
   const Evaluation& last() const { return eval_; }
 
@@ -84,6 +90,10 @@ class EquationsOfMotion {
   Vector6 change_[kStageSlots][3];
   int changes_known_[kStageSlots] = {};
   Vector6 previous_magnitudes_ = Vector6::Zero();
+  // Trig at the last step-end evaluation (the current step's start).
+  double reference_phi1_ = 0.0, reference_phi7_ = 0.0;
+  AngleTrig reference_trig_;
+  bool have_reference_ = false;
   Vector6 step_signs_ = Vector6::Zero();
   bool signs_changed_in_step_ = false;
   long evaluations_ = 0;

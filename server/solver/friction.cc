@@ -91,20 +91,30 @@ void FrictionSolver::SolveFixedPoint(const AffineLoads& loads, const Vector6& si
   Vector6 m = out->torques;
   Vector12 f;
   for (int it = 1; it <= max_iterations_; ++it) {
-    // eq 14 as six AXPYs on contiguous columns (vectorizes; a row-wise
-    // product on the column-major G would not).
-    f = loads.force0;
-    for (int c = 0; c < 6; ++c) f += loads.force_gain.col(c) * m[c];
-    double change = 0.0, largest = 0.0;
-    for (int j = 0; j < 6; ++j) {
-      const double next = scale[j] * std::sqrt(f[2 * j] * f[2 * j] + f[2 * j + 1] * f[2 * j + 1]) + offset[j];  // eq 11
-      change = std::max(change, std::abs(next - m[j]));
-      largest = std::max(largest, std::abs(next));
-      m[j] = next;
-    }
+    // eq 14 as six AXPYs on contiguous columns, summed as a tree (the
+    // iteration is latency-bound; a row-wise product on the column-major G
+    // would not vectorize).
+    Vector12 f01 = loads.force_gain.col(0) * m[0], f23 = loads.force_gain.col(2) * m[2],
+             f45 = loads.force_gain.col(4) * m[4];
+    f01 += loads.force_gain.col(1) * m[1];
+    f23 += loads.force_gain.col(3) * m[3];
+    f45 += loads.force_gain.col(5) * m[5];
+    f = loads.force0 + f45;
+    f += f01 + f23;
+    // |F_j|^2 = N_j^2 + T_j^2 for the interleaved (N_j, T_j) pairs.
+    const Vector12 squares = f.cwiseAbs2();
+    const Vector6 magnitude = Eigen::Map<const Eigen::Matrix<double, 2, 6>>(squares.data()).colwise().sum().transpose().cwiseSqrt();
+    const Vector6 next = scale.cwiseProduct(magnitude) + offset;  // eq 11
+    const double change = (next - m).cwiseAbs().maxCoeff();
+    const double largest = next.cwiseAbs().maxCoeff();
+    m = next;
     out->iterations = it;
     out->last_correction = change;
-    if (!std::isfinite(change)) break;
+    // maxCoeff may skip a NaN; the sum does not.
+    if (!std::isfinite(next.sum())) {
+      out->last_correction = std::numeric_limits<double>::quiet_NaN();
+      break;
+    }
     if (change <= std::max(accept, round_off * largest)) {
       out->torques = m;
       out->forces = loads.force0;

@@ -17,12 +17,42 @@ Vector2 GroundHinge(const Parameters& p, int link) {
   }
 }
 
+AngleTrig AngleTrig::Of(double phi1, double phi7) {
+  return {std::cos(phi1), std::sin(phi1), std::cos(phi7), std::sin(phi7)};
+}
+
+namespace {
+
+// cos d - 1 and sin d by their Taylor series; for |d| <= 1/16 the first
+// omitted terms are below 1e-18 (relative to 1).
+inline void SmallAngleTrig(double d, double* cos_minus_one, double* sine) {
+  const double d2 = d * d;
+  *cos_minus_one = -d2 * (0.5 - d2 * (1.0 / 24 - d2 * (1.0 / 720 - d2 * (1.0 / 40320 - d2 * (1.0 / 3628800)))));
+  *sine = d * (1.0 - d2 * (1.0 / 6 - d2 * (1.0 / 120 - d2 * (1.0 / 5040 - d2 * (1.0 / 362880)))));
+}
+
+}  // namespace
+
+AngleTrig AngleTrig::Advanced(double d1, double d7) const {
+  double cm1, s1, cm7, s7;
+  SmallAngleTrig(d1, &cm1, &s1);
+  SmallAngleTrig(d7, &cm7, &s7);
+  // cos(a + d) = cos a + (cos a (cos d - 1) - sin a sin d), likewise sin.
+  return {cos_phi1 + (cos_phi1 * cm1 - sin_phi1 * s1), sin_phi1 + (sin_phi1 * cm1 + cos_phi1 * s1),
+          cos_phi7 + (cos_phi7 * cm7 - sin_phi7 * s7), sin_phi7 + (sin_phi7 * cm7 + cos_phi7 * s7)};
+}
+
 void EvaluateKinematics(const Parameters& p, const Eigen::Vector3d& q, const Eigen::Vector3d& qdot,
                         Kinematics* k, bool compute_angles) {
+  EvaluateKinematics(p, q, qdot, AngleTrig::Of(q[0], q[2]), k, compute_angles);
+}
+
+void EvaluateKinematics(const Parameters& p, const Eigen::Vector3d& q, const Eigen::Vector3d& qdot,
+                        const AngleTrig& trig, Kinematics* k, bool compute_angles) {
   const double phi1 = q[0], L1 = q[1], phi7 = q[2];
   const double phi1d = qdot[0], L1d = qdot[1], phi7d = qdot[2];
-  const double c1 = std::cos(phi1), s1 = std::sin(phi1);
-  const double c7 = std::cos(phi7), s7 = std::sin(phi7);
+  const double c1 = trig.cos_phi1, s1 = trig.sin_phi1;
+  const double c7 = trig.cos_phi7, s7 = trig.sin_phi7;
   const Vector2 u1(c1, s1), w1(-s1, c1);
   k->e = Vector2(-s7, c7);
   k->n = Vector2(c7, s7);
@@ -47,28 +77,34 @@ void EvaluateKinematics(const Parameters& p, const Eigen::Vector3d& q, const Eig
 
   // Links 2, 3: r = O2 + a e - O_ground with a = b1 or b1 + b2 (eqs 1-4).
   // dr/dq = [L1 w1, u1, -a n]; Jdot qdot = o2_acc_bias - a phi7d^2 e.
+  k1.inverse_length = 1.0 / L1;
   for (int i = 1; i < 3; ++i) {
     const double a = (i == 1) ? p.b1 : p.b1 + p.b2;
+    const double ground_y = a;  // O3 = (0, b1), O5 = (0, b1 + b2)
     const Vector2 hinge = o2 + a * k->e;
     k->plate_hinges[i] = hinge;
-    const Vector2 r = hinge - GroundHinge(p, i);
+    const Vector2 r(hinge.x(), hinge.y() - ground_y);
     const Vector2 rdot = o2_vel - a * phi7d * k->n;
     const Vector2 r_acc_bias = o2_acc_bias - a * phi7d * phi7d * k->e;
     LinkKinematics& lk = k->links[static_cast<size_t>(i)];
-    lk.length = r.norm();
-    lk.u = r / lk.length;
+    // One square root and one division per link: everything below
+    // multiplies by 1/L (the chain of divisions was the latency here).
+    lk.length = std::sqrt(r.x() * r.x() + r.y() * r.y());
+    const double inv_l = 1.0 / lk.length;
+    lk.inverse_length = inv_l;
+    lk.u = r * inv_l;
     lk.w = Rot90(lk.u);
     lk.angle = compute_angles ? std::atan2(r.y(), r.x()) : 0.0;
     lk.length_rate = lk.u.dot(rdot);
-    lk.angle_rate = lk.w.dot(rdot) / lk.length;
+    lk.angle_rate = lk.w.dot(rdot) * inv_l;
     // Columns of dr/dq projected on u and w.
     const double uw1 = lk.u.dot(w1), uu1 = lk.u.dot(u1), un = lk.u.dot(k->n);
     const double ww1 = lk.w.dot(w1), wu1 = lk.w.dot(u1), wn = lk.w.dot(k->n);
     lk.d_length = RowVector3(L1 * uw1, uu1, -a * un);
-    lk.d_angle = RowVector3(L1 * ww1, wu1, -a * wn) / lk.length;
+    lk.d_angle = RowVector3(L1 * ww1 * inv_l, wu1 * inv_l, -a * wn * inv_l);
     // r = L u: rddot = (Lddot - L phid^2) u + (L phiddot + 2 Ld phid) w.
     lk.length_acc_bias = lk.u.dot(r_acc_bias) + lk.length * lk.angle_rate * lk.angle_rate;
-    lk.angle_acc_bias = (lk.w.dot(r_acc_bias) - 2.0 * lk.length_rate * lk.angle_rate) / lk.length;
+    lk.angle_acc_bias = (lk.w.dot(r_acc_bias) - 2.0 * lk.length_rate * lk.angle_rate) * inv_l;
   }
 
   // S4 = O2 + b3 e + b4 n (eqs 5, 7): dS4/dphi7 = -b3 n + b4 e.

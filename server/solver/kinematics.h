@@ -33,6 +33,7 @@ struct LinkKinematics {
   Vector2 u;            // unit vector ground hinge -> plate hinge
   Vector2 w;            // u rotated +90 degrees
   double length = 0;    // L_k = l_k + s_k
+  double inverse_length = 0;  // 1 / L_k (one division per link, reused by the dynamics)
   double angle = 0;     // phi_k (phi1, phi3, phi5)
   double length_rate = 0;   // Ldot_k = sdot_k
   double angle_rate = 0;    // phidot_k
@@ -57,11 +58,28 @@ struct Kinematics {
 // Ground hinge positions O1, O3, O5.
 Vector2 GroundHinge(const Parameters& p, int link);
 
+// cos and sin of the two independent angles phi1 and phi7.
+struct AngleTrig {
+  double cos_phi1 = 1, sin_phi1 = 0, cos_phi7 = 1, sin_phi7 = 0;
+  static AngleTrig Of(double phi1, double phi7);
+  // The trig of (phi1 + d1, phi7 + d7) from this one by the addition
+  // theorems with Taylor series of the small increments, accurate to a few
+  // ulp for |d| <= kMaxIncrement. Why: within an integration step the stage
+  // angles differ from the step's start by ~h phidot, and two libm sincos
+  // calls were a fifth of an evaluation's latency.
+  AngleTrig Advanced(double d1, double d7) const;
+  static constexpr double kMaxIncrement = 1.0 / 16.0;
+};
+
 // Fills `k` for the state (q, qdot). With compute_angles = false the link
 // angles phi3, phi5 (atan2) and theta are skipped (the dynamics needs only
 // their sines and rates); theta_rate is always set.
 void EvaluateKinematics(const Parameters& p, const Eigen::Vector3d& q, const Eigen::Vector3d& qdot,
                         Kinematics* k, bool compute_angles = true);
+// The same with the trig of q's angles given (must be AngleTrig::Of(q[0],
+// q[2]) up to round-off).
+void EvaluateKinematics(const Parameters& p, const Eigen::Vector3d& q, const Eigen::Vector3d& qdot,
+                        const AngleTrig& trig, Kinematics* k, bool compute_angles);
 
 // Mass centre of link k (0-based) and its velocity / acceleration bias.
 inline Vector2 LinkComPosition(const Parameters& p, const Kinematics& k, int link) {

@@ -173,7 +173,7 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
   // The link angles phi3, phi5 (atan2) are only needed for delivered samples.
   const bool angles = sink != nullptr;
   auto f = [&](const State& y, State* dydt, bool sample_point) {
-    failure = eom.Evaluate(y, dydt, sample_point && angles);
+    failure = eom.Evaluate(y, dydt, sample_point && angles, sample_point);
     return failure == FrictionOutcome::kConverged;
   };
 

@@ -32,38 +32,71 @@ Eigen::Vector3d MemberForces(const Parameters& p, const Kinematics& k) {
   return n;
 }
 
+// The hot path (one call per evaluation) is written on scalars: with Eigen
+// expressions on 2- and 3-vectors most instructions were shuffles and
+// stack round trips, not arithmetic.
 Eigen::Matrix3d MassMatrix(const Parameters& p, const Kinematics& k) {
-  Eigen::Matrix3d a = p.plate_mass * k.plate_com_jacobian.transpose() * k.plate_com_jacobian;
-  a(2, 2) += p.plate_inertia;
+  // A = m4 J_S4^T J_S4 + J4 e3 e3^T + sum_k io_k dphi_k^T dphi_k (symmetric).
+  const Matrix23& j = k.plate_com_jacobian;
+  const double m4 = p.plate_mass;
+  double a00 = m4 * (j(0, 0) * j(0, 0) + j(1, 0) * j(1, 0));
+  double a01 = m4 * (j(0, 0) * j(0, 1) + j(1, 0) * j(1, 1));
+  double a02 = m4 * (j(0, 0) * j(0, 2) + j(1, 0) * j(1, 2));
+  double a11 = m4 * (j(0, 1) * j(0, 1) + j(1, 1) * j(1, 1));
+  double a12 = m4 * (j(0, 1) * j(0, 2) + j(1, 1) * j(1, 2));
+  double a22 = m4 * (j(0, 2) * j(0, 2) + j(1, 2) * j(1, 2)) + p.plate_inertia;
   for (int i = 0; i < 3; ++i) {
     const RowVector3& d = k.links[static_cast<size_t>(i)].d_angle;
-    a.noalias() += HingeInertia(p.links[static_cast<size_t>(i)]) * d.transpose() * d;
+    const double io = HingeInertia(p.links[static_cast<size_t>(i)]);
+    const double d0 = io * d[0], d1 = io * d[1], d2 = io * d[2];
+    a00 += d0 * d[0];
+    a01 += d0 * d[1];
+    a02 += d0 * d[2];
+    a11 += d1 * d[1];
+    a12 += d1 * d[2];
+    a22 += d2 * d[2];
   }
+  Eigen::Matrix3d a;
+  a << a00, a01, a02, a01, a11, a12, a02, a12, a22;
   return a;
 }
 
 Eigen::Vector3d GeneralizedForces(const Parameters& p, const Kinematics& k) {
-  const Eigen::Vector3d n = MemberForces(p, k);
-  const Vector2 gravity_plate(p.plate_mass * p.gravity, 0.0);
-  Eigen::Vector3d f = k.plate_com_jacobian.transpose() * (gravity_plate - p.plate_mass * k.plate_com_acc_bias);
+  const Matrix23& j = k.plate_com_jacobian;
+  // Plate: J_S4^T (m4 g ex - m4 a_bias).
+  const double fx = p.plate_mass * (p.gravity - k.plate_com_acc_bias.x());
+  const double fy = -p.plate_mass * k.plate_com_acc_bias.y();
+  double f0 = j(0, 0) * fx + j(1, 0) * fy, f1 = j(0, 1) * fx + j(1, 1) * fy, f2 = j(0, 2) * fx + j(1, 2) * fy;
   for (int i = 0; i < 3; ++i) {
     const LinkParameters& l = p.links[static_cast<size_t>(i)];
     const LinkKinematics& lk = k.links[static_cast<size_t>(i)];
     // Link turning about its ground hinge: inertia term, gravity moment
-    // -m g d sin(phi) (sin phi = u.y), and the member force along dL.
+    // -m g d sin(phi) (sin phi = u.y), and the member force (eq 12) along dL.
     const double moment = -HingeInertia(l) * lk.angle_acc_bias - l.mass * p.gravity * l.com_distance * lk.u.y();
-    f.noalias() += moment * lk.d_angle.transpose() - n[i] * lk.d_length.transpose();
+    const double n = l.stiffness * (lk.length - l.length) + l.viscosity * lk.length_rate;
+    f0 += moment * lk.d_angle[0] - n * lk.d_length[0];
+    f1 += moment * lk.d_angle[1] - n * lk.d_length[1];
+    f2 += moment * lk.d_angle[2] - n * lk.d_length[2];
   }
-  return f;
+  return Eigen::Vector3d(f0, f1, f2);
 }
 
 void LagrangeLoads(const Parameters& p, const Kinematics& k, AffineLoads* out) {
   const Eigen::Matrix3d a = MassMatrix(p, k);
   const Eigen::Vector3d f = GeneralizedForces(p, k);
   // A is 3x3 symmetric positive definite and well conditioned (its scale is
-  // set by m4 and J4); the closed-form inverse is exact to round-off and far
-  // cheaper than a general factorization with six right-hand sides.
-  const Eigen::Matrix3d a_inv = a.inverse();
+  // set by m4 and J4); the closed-form (cofactor) inverse is exact to
+  // round-off and far cheaper than a factorization with six right-hand sides.
+  const double c00 = a(1, 1) * a(2, 2) - a(1, 2) * a(1, 2);
+  const double c01 = a(0, 2) * a(1, 2) - a(0, 1) * a(2, 2);
+  const double c02 = a(0, 1) * a(1, 2) - a(0, 2) * a(1, 1);
+  const double inv_det = 1.0 / (a(0, 0) * c00 + a(0, 1) * c01 + a(0, 2) * c02);
+  const double c11 = a(0, 0) * a(2, 2) - a(0, 2) * a(0, 2);
+  const double c12 = a(0, 1) * a(0, 2) - a(0, 0) * a(1, 2);
+  const double c22 = a(0, 0) * a(1, 1) - a(0, 1) * a(0, 1);
+  Eigen::Matrix3d a_inv;
+  a_inv << c00, c01, c02, c01, c11, c12, c02, c12, c22;
+  a_inv *= inv_det;
   // qddot = A^-1 (F - Jtheta^T M)   (eqs 9, 10, 13)
   out->qddot0.noalias() = a_inv * f;
   // Columns of Jtheta^T are dphi_k^T and dphi_k^T - e3 (eq 10), so
@@ -79,11 +112,6 @@ void LagrangeLoads(const Parameters& p, const Kinematics& k, AffineLoads* out) {
   // P = dphi Lambda, whose columns pair up like Lambda's: 3x3 products, not 3x6.
   const Eigen::Matrix3d p_link = d_angle * lambda3;
   const Eigen::Vector3d p_plate = d_angle * a_inv.col(2);
-  Eigen::Matrix<double, 3, 6> phidd_gain;
-  for (int i = 0; i < 3; ++i) {
-    phidd_gain.col(2 * i) = p_link.col(i);
-    phidd_gain.col(2 * i + 1) = p_link.col(i) + p_plate;
-  }
   const Eigen::Vector3d phidd0 = d_angle * out->qddot0;
 
   // Each link's moment balance about its ground hinge (eq 14 via the link's
@@ -94,27 +122,27 @@ void LagrangeLoads(const Parameters& p, const Kinematics& k, AffineLoads* out) {
   //   coef_k * P_k[col]  (+ e_k for the link's own two torques),
   // with coef_k = (w_y (md - io/L), w_x (md - io/L), 0, io/L) and
   // e_k = (-w_y, -w_x, 0, 1) / L: four-wide products, no dense 12x3x6 one.
-  const Eigen::Vector3d n = MemberForces(p, k);
-  Eigen::Vector4d coef[3], direct[3];
   for (int i = 0; i < 3; ++i) {
     const LinkParameters& l = p.links[static_cast<size_t>(i)];
     const LinkKinematics& lk = k.links[static_cast<size_t>(i)];
     const double io = HingeInertia(l), md = l.mass * l.com_distance, inv_l = lk.inverse_length;
     const double c_t = io * inv_l;
-    coef[i] = Eigen::Vector4d(lk.w.y() * (md - c_t), lk.w.x() * (md - c_t), 0.0, c_t);
-    direct[i] = Eigen::Vector4d(-lk.w.y(), -lk.w.x(), 0.0, 1.0) * inv_l;
+    const double n = l.stiffness * (lk.length - l.length) + l.viscosity * lk.length_rate;  // eq 12
+    const Eigen::Vector4d coef(lk.w.y() * (md - c_t), lk.w.x() * (md - c_t), 0.0, c_t);
+    const Eigen::Vector4d direct = Eigen::Vector4d(-lk.w.y(), -lk.w.x(), 0.0, 1.0) * inv_l;
     const double phidd = phidd0[i] + lk.angle_acc_bias;
     const double t0 = (io * phidd + l.mass * p.gravity * l.com_distance * lk.u.y()) * inv_l;
-    const Vector2 fg0 = md * (phidd * lk.w - lk.angle_rate * lk.angle_rate * lk.u) - n[i] * lk.u - t0 * lk.w -
-                        Vector2(l.mass * p.gravity, 0.0);
-    out->force0.segment<4>(4 * i) = Eigen::Vector4d(fg0.y(), fg0.x(), n[i], t0);
-  }
-  for (int col = 0; col < 6; ++col) {
-    for (int i = 0; i < 3; ++i) out->force_gain.block<4, 1>(4 * i, col) = coef[i] * phidd_gain(i, col);
-  }
-  for (int i = 0; i < 3; ++i) {
-    out->force_gain.block<4, 1>(4 * i, 2 * i) += direct[i];
-    out->force_gain.block<4, 1>(4 * i, 2 * i + 1) += direct[i];
+    const double centripetal = lk.angle_rate * lk.angle_rate;
+    const double fg0x = md * (phidd * lk.w.x() - centripetal * lk.u.x()) - n * lk.u.x() - t0 * lk.w.x() - l.mass * p.gravity;
+    const double fg0y = md * (phidd * lk.w.y() - centripetal * lk.u.y()) - n * lk.u.y() - t0 * lk.w.y();
+    out->force0.segment<4>(4 * i) = Eigen::Vector4d(fg0y, fg0x, n, t0);
+    const Eigen::Vector4d plate_part = coef * p_plate[i];
+    for (int m = 0; m < 3; ++m) {
+      Eigen::Vector4d column = coef * p_link(i, m);
+      if (m == i) column += direct;
+      out->force_gain.block<4, 1>(4 * i, 2 * m) = column;
+      out->force_gain.block<4, 1>(4 * i, 2 * m + 1) = column + plate_part;
+    }
   }
 }
 

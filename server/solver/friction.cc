@@ -32,15 +32,16 @@ Vector6 FrictionSolver::Map(const AffineLoads& loads, const Vector6& signs, cons
 }
 
 double FrictionSolver::ContractionBound(const AffineLoads& loads, const Vector6& signs) const {
-  // Row sums of |G| as one (vectorized) product with a vector of ones.
-  const Vector12 row_sums = loads.force_gain.cwiseAbs() * Vector6::Ones();
-  double kappa = 0.0;
-  for (int j = 0; j < 6; ++j) {
-    // |f_j(M) - f_j(M')| <= r_j |G_j (M - M')|_2 <= r_j |(sum|G_Nj|, sum|G_Tj|)|_2 |M - M'|_inf
-    kappa = std::max(kappa, std::abs(signs[j]) * law_.radius[j] *
-                                std::sqrt(row_sums[2 * j] * row_sums[2 * j] + row_sums[2 * j + 1] * row_sums[2 * j + 1]));
-  }
-  return kappa;
+  // |f_j(M) - f_j(M')| <= r_j |G_j (M - M')|_2 <= r_j |(sum|G_Nj|, sum|G_Tj|)|_2 |M - M'|_inf.
+  // Row sums of |G| as column sums (contiguous, vectorized); one square root
+  // of the largest square instead of six.
+  const auto& g = loads.force_gain;
+  const Vector12 row_sums = (g.col(0).cwiseAbs() + g.col(1).cwiseAbs()) + (g.col(2).cwiseAbs() + g.col(3).cwiseAbs()) +
+                            (g.col(4).cwiseAbs() + g.col(5).cwiseAbs());
+  const Vector12 squares = row_sums.cwiseAbs2();
+  const Vector6 pair_squares = Eigen::Map<const Eigen::Matrix<double, 2, 6>>(squares.data()).colwise().sum().transpose();
+  const Vector6 weight = signs.cwiseAbs().cwiseProduct(law_.radius);
+  return std::sqrt((weight.cwiseAbs2().cwiseProduct(pair_squares)).maxCoeff());
 }
 
 Eigen::Matrix<double, 6, 6> FrictionSolver::MapJacobian(const AffineLoads& loads, const Vector6& signs,

@@ -107,16 +107,18 @@ void FrictionSolver::SolveFixedPoint(const AffineLoads& loads, const Vector6& si
     const Vector6 magnitude = Eigen::Map<const Eigen::Matrix<double, 2, 6>>(squares.data()).colwise().sum().transpose().cwiseSqrt();
     const Vector6 next = scale.cwiseProduct(magnitude) + offset;  // eq 11
     const double change = (next - m).cwiseAbs().maxCoeff();
-    const double largest = next.cwiseAbs().maxCoeff();
     m = next;
     out->iterations = it;
     out->last_correction = change;
-    // maxCoeff may skip a NaN; the sum does not.
-    if (!std::isfinite(next.sum())) {
+    // A tolerance below the round-off of the torques themselves cannot be met.
+    const bool done = change <= accept || change <= round_off * next.cwiseAbs().maxCoeff();
+    // maxCoeff may skip a NaN, the sum does not: checked before accepting,
+    // and every few iterations so that a NaN ends the iteration early.
+    if ((done || it % 4 == 0) && !std::isfinite(next.sum())) {
       out->last_correction = std::numeric_limits<double>::quiet_NaN();
       break;
     }
-    if (change <= std::max(accept, round_off * largest)) {
+    if (done) {
       out->torques = m;
       out->forces = loads.force0;
       for (int c = 0; c < 6; ++c) out->forces += loads.force_gain.col(c) * m[c];

@@ -3,12 +3,6 @@
 #include <cmath>
 
 namespace swingplate {
-namespace {
-
-inline Vector2 Rot90(const Vector2& v) { return Vector2(-v.y(), v.x()); }
-
-}  // namespace
-
 Vector2 GroundHinge(const Parameters& p, int link) {
   switch (link) {
     case 0: return Vector2(0.0, 0.0);
@@ -78,33 +72,39 @@ void EvaluateKinematics(const Parameters& p, const Eigen::Vector3d& q, const Eig
   // Links 2, 3: r = O2 + a e - O_ground with a = b1 or b1 + b2 (eqs 1-4).
   // dr/dq = [L1 w1, u1, -a n]; Jdot qdot = o2_acc_bias - a phi7d^2 e.
   k1.inverse_length = 1.0 / L1;
+  // Written on scalars (Eigen on 2-vectors was mostly shuffles).
+  const double ex = -s7, ey = c7, nx = c7, ny = s7;
   for (int i = 1; i < 3; ++i) {
-    const double a = (i == 1) ? p.b1 : p.b1 + p.b2;
-    const double ground_y = a;  // O3 = (0, b1), O5 = (0, b1 + b2)
-    const Vector2 hinge = o2 + a * k->e;
-    k->plate_hinges[i] = hinge;
-    const Vector2 r(hinge.x(), hinge.y() - ground_y);
-    const Vector2 rdot = o2_vel - a * phi7d * k->n;
-    const Vector2 r_acc_bias = o2_acc_bias - a * phi7d * phi7d * k->e;
+    const double a = (i == 1) ? p.b1 : p.b1 + p.b2;  // O3 = (0, b1), O5 = (0, b1 + b2)
+    const double hx = o2.x() + a * ex, hy = o2.y() + a * ey;
+    k->plate_hinges[i] = Vector2(hx, hy);
+    const double rx = hx, ry = hy - a;
+    const double rdx = o2_vel.x() - a * phi7d * nx, rdy = o2_vel.y() - a * phi7d * ny;
+    const double a_phi7d2 = a * phi7d * phi7d;
+    const double rbx = o2_acc_bias.x() - a_phi7d2 * ex, rby = o2_acc_bias.y() - a_phi7d2 * ey;
     LinkKinematics& lk = k->links[static_cast<size_t>(i)];
     // One square root and one division per link: everything below
     // multiplies by 1/L (the chain of divisions was the latency here).
-    lk.length = std::sqrt(r.x() * r.x() + r.y() * r.y());
-    const double inv_l = 1.0 / lk.length;
+    const double length = std::sqrt(rx * rx + ry * ry);
+    const double inv_l = 1.0 / length;
+    const double ux = rx * inv_l, uy = ry * inv_l, wx = -uy, wy = ux;
+    lk.length = length;
     lk.inverse_length = inv_l;
-    lk.u = r * inv_l;
-    lk.w = Rot90(lk.u);
-    lk.angle = compute_angles ? std::atan2(r.y(), r.x()) : 0.0;
-    lk.length_rate = lk.u.dot(rdot);
-    lk.angle_rate = lk.w.dot(rdot) * inv_l;
-    // Columns of dr/dq projected on u and w.
-    const double uw1 = lk.u.dot(w1), uu1 = lk.u.dot(u1), un = lk.u.dot(k->n);
-    const double ww1 = lk.w.dot(w1), wu1 = lk.w.dot(u1), wn = lk.w.dot(k->n);
+    lk.u = Vector2(ux, uy);
+    lk.w = Vector2(wx, wy);
+    lk.angle = compute_angles ? std::atan2(ry, rx) : 0.0;
+    const double length_rate = ux * rdx + uy * rdy;
+    const double angle_rate = (wx * rdx + wy * rdy) * inv_l;
+    lk.length_rate = length_rate;
+    lk.angle_rate = angle_rate;
+    // Columns of dr/dq = [L1 w1, u1, -a n] projected on u and w.
+    const double uw1 = ux * w1.x() + uy * w1.y(), uu1 = ux * c1 + uy * s1, un = ux * nx + uy * ny;
+    const double ww1 = wx * w1.x() + wy * w1.y(), wu1 = wx * c1 + wy * s1, wn = wx * nx + wy * ny;
     lk.d_length = RowVector3(L1 * uw1, uu1, -a * un);
     lk.d_angle = RowVector3(L1 * ww1 * inv_l, wu1 * inv_l, -a * wn * inv_l);
     // r = L u: rddot = (Lddot - L phid^2) u + (L phiddot + 2 Ld phid) w.
-    lk.length_acc_bias = lk.u.dot(r_acc_bias) + lk.length * lk.angle_rate * lk.angle_rate;
-    lk.angle_acc_bias = (lk.w.dot(r_acc_bias) - 2.0 * lk.length_rate * lk.angle_rate) * inv_l;
+    lk.length_acc_bias = (ux * rbx + uy * rby) + length * angle_rate * angle_rate;
+    lk.angle_acc_bias = ((wx * rbx + wy * rby) - 2.0 * length_rate * angle_rate) * inv_l;
   }
 
   // S4 = O2 + b3 e + b4 n (eqs 5, 7): dS4/dphi7 = -b3 n + b4 e.

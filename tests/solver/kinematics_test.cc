@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "test_scenarios.h"
 
@@ -83,6 +85,41 @@ TEST(Kinematics, UnitVectorsAreOrthonormal) {
     EXPECT_NEAR(l.u.dot(l.w), 0.0, 1e-15);
     EXPECT_NEAR(l.u.x() * l.w.y() - l.u.y() * l.w.x(), 1.0, 1e-15);  // w is u turned +90 deg
   }
+}
+
+// The RK stages take their trig from the step start by the addition theorems
+// (AngleTrig::Advanced): it must agree with libm to a few ulp over the whole
+// allowed increment, at angles of either sign, and so must the kinematics.
+TEST(Kinematics, AdvancedTrigMatchesLibmToRoundOff) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> angle(-1.2, 1.2), step(-AngleTrig::kMaxIncrement, AngleTrig::kMaxIncrement);
+  double worst = 0.0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const double a1 = angle(rng), a7 = 0.1 * angle(rng);
+    const double d1 = trial % 4 == 0 ? step(rng) * 1e-3 : step(rng), d7 = step(rng);
+    // As in the run loop: the stage angle is a double, the increment is its
+    // difference from the reference.
+    const double b1 = a1 + d1, b7 = a7 + d7;
+    const AngleTrig advanced = AngleTrig::Of(a1, a7).Advanced(b1 - a1, b7 - a7);
+    const AngleTrig exact = AngleTrig::Of(b1, b7);
+    worst = std::max({worst, std::abs(advanced.cos_phi1 - exact.cos_phi1), std::abs(advanced.sin_phi1 - exact.sin_phi1),
+                      std::abs(advanced.cos_phi7 - exact.cos_phi7), std::abs(advanced.sin_phi7 - exact.sin_phi7)});
+  }
+  EXPECT_LT(worst, 8 * std::numeric_limits<double>::epsilon());
+
+  const Parameters p = testing::AsymmetricParameters();
+  const testing::RandomState s = testing::MakeRandomState(rng);
+  const Eigen::Vector3d q0 = s.q, q1 = s.q + Eigen::Vector3d(0.01, 0.0, -0.004);
+  Kinematics from_libm, from_advanced;
+  EvaluateKinematics(p, q1, s.qdot, &from_libm, false);
+  EvaluateKinematics(p, q1, s.qdot, AngleTrig::Of(q0[0], q0[2]).Advanced(q1[0] - q0[0], q1[2] - q0[2]), &from_advanced,
+                     false);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(from_advanced.links[static_cast<size_t>(i)].length, from_libm.links[static_cast<size_t>(i)].length, 1e-15);
+    EXPECT_NEAR(from_advanced.links[static_cast<size_t>(i)].angle_rate, from_libm.links[static_cast<size_t>(i)].angle_rate,
+                1e-13);
+  }
+  EXPECT_LT((from_advanced.plate_com - from_libm.plate_com).norm(), 1e-15);
 }
 
 }  // namespace

@@ -260,7 +260,7 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
         break;
       }
       const double phi1dot_prev = y[3], phi1_prev = y[0], phi1ddot_prev = k1[3];
-      const SampleValues previous = sample;
+      const double previous_time = sample[kTime], previous_phi1 = sample[kPhi1];
       y = y_next;
       k1 = k_next;
       ++n;
@@ -308,9 +308,9 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
         if (reversals == 0) {
           summary.semicycle_complete = true;
           summary.tau = t_end;
-          summary.tau_last_step = previous[kTime];
+          summary.tau_last_step = previous_time;
           summary.phi1_tau = phi1_end;
-          summary.phi1_last_step = previous[kPhi1];
+          summary.phi1_last_step = previous_phi1;
           summary.delta_phi1 = 100.0 * (std::abs(phi1_start) - std::abs(phi1_end)) / std::abs(phi1_start);
           // Reading 5: stopping on the starting side = the plate stopped
           // before reaching the bottom (kinetic friction locking).

@@ -168,7 +168,7 @@ void StreamingBenchmarks(const Server& server, unsigned threads) {
                         {"frictionless 100 s (100001 samples)", LongScenario(100), 8}};
   for (const Case& c : cases) {
     auto resolved = sp::convert::ResolveScenario(c.scenario);
-    for (uint32_t batch : {256u, 1024u, 4096u}) {
+    for (uint32_t batch : {0u, 256u, 1024u, 4096u}) {  // 0: the server default (80 KiB of data)
       uint64_t samples = 0;
       double bare = 1e300, sink = 1e300, stream = 1e300, cpu = 1e300;
       for (int r = 0; r < c.repeat; ++r) {

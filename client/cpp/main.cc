@@ -119,7 +119,7 @@ int main(int argc, char** argv) {
       ->delimiter(',');
   run_cmd->add_option("--decimation", run.decimation, "keep every k-th step");
   run_cmd->add_option("--max-samples", run.max_samples, "at most this many history samples (raises decimation)");
-  run_cmd->add_option("--batch-size", run.batch_size, "samples per streamed message (server default 1024)");
+  run_cmd->add_option("--batch-size", run.batch_size, "samples per streamed message (server default: 80 KiB of data, 262 samples with all channels)");
   run_cmd->add_flag("--events", run.events, "list semicycle ends, friction sign changes, locking");
   run_cmd->add_option("--reconnect", run.reconnect_s, "after a dropped stream, wait this many seconds for a server")
       ->capture_default_str();

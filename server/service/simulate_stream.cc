@@ -1,5 +1,6 @@
 #include "service/simulate_stream.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -17,8 +18,20 @@
 namespace swingplate::service {
 namespace {
 
-constexpr uint32_t kDefaultBatchSize = 1024;
 constexpr uint32_t kMaxBatchSize = 8192;
+// Default batch: as many samples as fit in ~80 KiB of data. Why bytes, not a
+// sample count: on this 2-core machine the transport competes with the
+// solver for the caches, and 80 KiB messages gave the least overhead over the
+// in-library solve (all 39 channels: 64 samples +18 %, 128 +16 %, 256 +14 %,
+// 512 +26 %, 1024 +26-28 %); with few channels a batch stays "a few
+// thousand" samples, not tens of messages per millisecond.
+constexpr uint64_t kDefaultBatchBytes = 80 * 1024;
+constexpr uint32_t kMinDefaultBatchSize = 64;
+
+uint32_t DefaultBatchSize(size_t channels) {
+  const uint64_t fit = kDefaultBatchBytes / (sizeof(double) * std::max<size_t>(channels, 1));
+  return static_cast<uint32_t>(std::clamp<uint64_t>(fit, kMinDefaultBatchSize, kMaxBatchSize));
+}
 // Bytes a SampleBatch message adds to its data (tags, sequence, counts).
 constexpr uint64_t kBatchOverheadBytes = 64;
 
@@ -262,7 +275,8 @@ grpc::ServerWriteReactor<v1::SimulateResponse>* StartSimulate(grpc::CallbackServ
   Result<Scenario> scenario = convert::ResolveScenario(request.scenario());
   if (!scenario.ok()) violations.Add(scenario.status(), "scenario");
   HistoryLayout layout = ParseHistoryOptions(request.history(), "history", &violations);
-  const uint32_t batch_size = request.batch_size() == 0 ? kDefaultBatchSize : request.batch_size();
+  const uint32_t batch_size =
+      request.batch_size() == 0 ? DefaultBatchSize(layout.channels.size()) : request.batch_size();
   if (batch_size > kMaxBatchSize) {
     violations.Add("batch_size", "must be in 1.." + std::to_string(kMaxBatchSize));
   }

@@ -107,6 +107,25 @@ TEST_F(SimulateTest, BatchesAreNumberedAndContiguous) {
   ExpectColumnsMatch(stream.Columns(), AllChannels(), reference, 1, 0);
 }
 
+// Without batch_size the server fills ~80 KiB of data per message: 262
+// samples with all 39 channels, 8192 (the maximum) with one.
+TEST_F(SimulateTest, DefaultBatchHoldsEightyKibibytesOfData) {
+  v1::SimulateRequest request;
+  *request.mutable_scenario() = ScenarioMessage(9.0);  // 9001 samples: more than one batch each time
+  request.mutable_scenario()->mutable_model()->set_friction_radius_m(0);  // no sticking before 9 s
+  for (const auto& [channels, expected] : {std::pair<int, uint32_t>{0, 262}, {1, 8192}, {20, 512}}) {
+    request.mutable_history()->clear_channels();
+    for (int c = 0; c < channels; ++c) request.mutable_history()->add_channels(std::string(GetChannelInfo(c).name));
+    const StreamRecord stream = ReadSimulate(server_->sim(), request);
+    ASSERT_TRUE(stream.status.ok()) << stream.status.error_message();
+    ASSERT_FALSE(stream.batches.empty());
+    const uint64_t total = stream.SampleCount();
+    ASSERT_GT(total, expected);
+    EXPECT_EQ(stream.batches[0].count(), expected) << channels << " channels";
+    EXPECT_LE(stream.batches[0].data().size(), 80u * 1024u);
+  }
+}
+
 TEST_F(SimulateTest, SelectedChannelsInRequestedOrderWithDecimation) {
   v1::SimulateRequest request;
   *request.mutable_scenario() = ScenarioMessage(0.2);

@@ -47,8 +47,9 @@ COPY --chmod=0755 docker/entrypoint.sh /usr/local/bin/swingplate-entrypoint
 COPY --chmod=0755 docker/figure4-sweep.sh /usr/local/bin/swingplate-figure4
 
 # The server's settings (read by swingplate-entrypoint). SWINGPLATE_THREADS=0
-# means one worker per core the process sees; in Kubernetes it is set from the
-# container's CPU limit. Drain on SIGTERM: NOT_SERVING for the drain delay,
+# means one worker per CPU the process may use (the cgroup CPU limit, e.g.
+# docker run --cpus, included); in Kubernetes it is set from the container's
+# CPU limit as well. Drain on SIGTERM: NOT_SERVING for the drain delay,
 # then calls in progress get the grace period; 2 + 6 s fits docker stop's
 # default 10 s (compose and Kubernetes give more, see docker/README.md).
 ENV SWINGPLATE_PORT=50051 \

@@ -3,6 +3,7 @@
 add_library(swingplate_service STATIC
   call_log.cc
   column_batch.cc
+  cpu_budget.cc
   evaluate_call.cc
   history_layout.cc
   job_manager.cc

@@ -1,13 +1,12 @@
 #include "service/worker_pool.h"
 
+#include "service/cpu_budget.h"
+
 #include <utility>
 
 namespace swingplate::service {
 
-unsigned WorkerPool::DefaultThreads() {
-  const unsigned n = std::thread::hardware_concurrency();
-  return n == 0 ? 1 : n;
-}
+unsigned WorkerPool::DefaultThreads() { return AvailableCpus(); }
 
 WorkerPool::WorkerPool(unsigned threads) {
   if (threads == 0) threads = DefaultThreads();

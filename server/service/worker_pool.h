@@ -24,7 +24,8 @@ class WorkerPool {
  public:
   using Task = std::function<void()>;
 
-  // threads == 0 means std::thread::hardware_concurrency() (at least 1).
+  // threads == 0 means DefaultThreads(): the CPUs this process may use
+  // (hardware threads, affinity and the container's cgroup CPU limit).
   explicit WorkerPool(unsigned threads);
   ~WorkerPool();  // Stop()s if still running
   WorkerPool(const WorkerPool&) = delete;

@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
   app.add_option("--listen", options.listen,
                  "host:port to listen on; port 0 picks a free port (printed as LISTENING <port>)")
       ->capture_default_str();
-  app.add_option("--threads", options.threads, "worker threads for solves (0 = cores)")
+  app.add_option("--threads", options.threads, "worker threads for solves (0 = the CPUs this process may use, container CPU limit included)")
       ->capture_default_str();
   app.add_option("--db", options.db_path, "SQLite file for jobs and their results")->capture_default_str();
   app.add_option("--grace", grace_s, "seconds that calls in progress get to finish on SIGTERM")

@@ -21,6 +21,7 @@ class ForwardingStopSink final : public SampleSink {
   bool ShouldStop() override {
     return stop_->load(std::memory_order_relaxed) || (inner_ != nullptr && inner_->ShouldStop());
   }
+  bool NeedsLinkAngles() const override { return inner_ != nullptr && inner_->NeedsLinkAngles(); }
 
  private:
   const std::atomic<bool>* stop_;

@@ -17,6 +17,7 @@ class StopSink : public SampleSink {
   explicit StopSink(const std::atomic<bool>* stop) : stop_(stop) {}
   void OnSample(long /*index*/, const SampleValues& /*sample*/) override { ++samples_; }
   bool ShouldStop() override { return stop_->load(std::memory_order_relaxed); }
+  bool NeedsLinkAngles() const override { return false; }
   long samples() const { return samples_; }
 
  private:

@@ -171,7 +171,7 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
   EquationsOfMotion eom(p, opt);
   FrictionOutcome failure = FrictionOutcome::kConverged;
   // The link angles phi3, phi5 (atan2) are only needed for delivered samples.
-  const bool angles = sink != nullptr;
+  const bool angles = sink != nullptr && sink->NeedsLinkAngles();
   auto f = [&](const State& y, State* dydt, bool sample_point) {
     failure = eom.Evaluate(y, dydt, sample_point && angles, sample_point);
     return failure == FrictionOutcome::kConverged;

@@ -39,6 +39,10 @@ class SampleSink {
   virtual void OnEvent(const Event& /*event*/) {}
   // Polled once per step; returning true ends the run with kCancelled.
   virtual bool ShouldStop() { return false; }
+  // False: the sink does not read the link angles phi3 and phi5 (they are 0
+  // in its samples), which saves two atan2 per step for sinks that only
+  // count samples or watch for cancellation.
+  virtual bool NeedsLinkAngles() const { return true; }
 };
 
 // Resolves the initial state (equilibrium or explicit) without running.

@@ -142,6 +142,30 @@ TEST(Simulation, DeterministicBitForBit) {
   for (size_t i = 0; i < a.samples.size(); ++i) ASSERT_EQ(a.samples[i], b.samples[i]) << i;
 }
 
+// A sink that does not need phi3 and phi5 gets the same run: the link angles
+// only feed the samples, never the dynamics (which use their sines and rates).
+TEST(Simulation, SkippingTheLinkAnglesChangesNothingElse) {
+  struct NoAngles : testing::RecordingSink {
+    bool NeedsLinkAngles() const override { return false; }
+  } lean;
+  testing::RecordingSink full;
+  const Scenario s = PaperScenario(Preset::kPaperReproduction, 5e8, 1e-4, 0.0, 0.1);
+  const Result<Summary> a = Simulate(s, &full);
+  const Result<Summary> b = Simulate(s, &lean);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a->tau, b->tau);
+  EXPECT_EQ(a->phi1_tau, b->phi1_tau);
+  EXPECT_EQ(a->forces[kN2 - kForceChannelFirst].max, b->forces[kN2 - kForceChannelFirst].max);
+  EXPECT_EQ(a->members[0].oscillation_end_time, b->members[0].oscillation_end_time);
+  ASSERT_EQ(full.samples.size(), lean.samples.size());
+  for (size_t i = 0; i < full.samples.size(); ++i) {
+    SampleValues expected = full.samples[i];
+    EXPECT_NE(expected[kPhi3], 0.0);
+    expected[kPhi3] = expected[kPhi5] = 0.0;
+    ASSERT_EQ(lean.samples[i], expected) << i;
+  }
+}
+
 TEST(Simulation, InvalidScenariosNameTheField) {
   struct Case {
     void (*mutate)(Scenario*);

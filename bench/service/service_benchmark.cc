@@ -210,13 +210,21 @@ void StreamBreakdown(const Server& server, unsigned threads) {
 }
 
 void EvaluateBenchmarks(const Server& server, unsigned threads) {
-  const v1::Scenario scenario = PaperScenario();
+  // The paper semicycle, and a one-step run whose solve takes microseconds:
+  // the latter is the fixed cost of a call (gRPC, hand-off to a worker,
+  // conversions), which an optimisation loop pays per evaluation.
+  v1::Scenario one_step = PaperScenario();
+  one_step.mutable_stop()->set_kind(v1::STOP_FINAL_TIME);
+  one_step.mutable_stop()->set_final_time_s(1e-3);
+  for (const auto& [what, scenario] : {std::pair<const char*, v1::Scenario>{"semicycle", PaperScenario()},
+                                       {"one step", one_step}}) {
   const auto [bare, sink] = LibrarySolve(scenario, 20);
   (void)sink;
   for (int clients : {1, 2}) {
     constexpr int kCallsPerClient = 150;
     std::vector<std::thread> pool;
     const auto t0 = Clock::now();
+    const double cpu0 = ProcessCpuSeconds();
     for (int c = 0; c < clients; ++c) {
       pool.emplace_back([&] {
         auto stub = server.Stub();
@@ -231,11 +239,13 @@ void EvaluateBenchmarks(const Server& server, unsigned threads) {
     }
     for (auto& t : pool) t.join();
     const double s = Seconds(t0);
+    const double cpu_per_call = (ProcessCpuSeconds() - cpu0) / (clients * kCallsPerClient);
     const double rate = clients * kCallsPerClient / s;
     std::printf(
-        "evaluate  workers=%u clients=%d  %7.1f calls/s  %6.3f ms/call  (in-library solve %6.3f ms = "
-        "%6.1f /s per core)\n",
-        threads, clients, rate, 1e3 / rate, bare * 1e3, 1 / bare);
+        "evaluate  workers=%u clients=%d %-9s %7.1f calls/s  %6.3f ms/call  cpu %6.3f ms/call  (in-library solve "
+        "%6.3f ms = %6.1f /s per core)\n",
+        threads, clients, what, rate, 1e3 / rate, cpu_per_call * 1e3, bare * 1e3, 1 / bare);
+  }
   }
 }
 

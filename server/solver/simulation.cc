@@ -67,18 +67,23 @@ class SummaryRecorder {
   SummaryRecorder& operator=(const SummaryRecorder&) = delete;
 
   void Add(const SampleValues& s, bool flip) {
+    // The 18 force channels' extremes as separate arrays with branch-free
+    // updates, so the compiler vectorizes them (this runs every step).
+    const double* v = &s[kForceChannelFirst];
+    const double t = s[kTime];
     if (series_.time.empty()) {
-      for (int c = kForceChannelFirst; c <= kForceChannelLast; ++c) {
-        ForceStatistics& f = forces_[static_cast<size_t>(c - kForceChannelFirst)];
-        f.min = f.max = s[c];
-        f.time_of_min = f.time_of_max = s[kTime];
+      for (size_t c = 0; c < kForceChannels; ++c) {
+        min_[c] = max_[c] = v[c];
+        time_of_min_[c] = time_of_max_[c] = t;
       }
     }
-    for (int c = kForceChannelFirst; c <= kForceChannelLast; ++c) {
-      ForceStatistics& f = forces_[static_cast<size_t>(c - kForceChannelFirst)];
-      if (s[c] < f.min) { f.min = s[c]; f.time_of_min = s[kTime]; }
-      if (s[c] > f.max) { f.max = s[c]; f.time_of_max = s[kTime]; }
-      f.end = s[c];
+    for (size_t c = 0; c < kForceChannels; ++c) {
+      const bool lower = v[c] < min_[c], higher = v[c] > max_[c];
+      min_[c] = lower ? v[c] : min_[c];
+      time_of_min_[c] = lower ? t : time_of_min_[c];
+      max_[c] = higher ? v[c] : max_[c];
+      time_of_max_[c] = higher ? t : time_of_max_[c];
+      end_[c] = v[c];
     }
     max_phi1_dot_ = std::max(max_phi1_dot_, std::abs(s[kPhi1Dot]));
     series_.time.push_back(s[kTime]);
@@ -90,7 +95,11 @@ class SummaryRecorder {
   }
 
   void Finish(Summary* out) const {
-    out->forces = forces_;
+    if (!series_.time.empty()) {
+      for (size_t c = 0; c < kForceChannels; ++c) {
+        out->forces[c] = {min_[c], max_[c], end_[c], time_of_min_[c], time_of_max_[c]};
+      }
+    }
     out->max_phi1_dot = max_phi1_dot_;
     // Reading 4: the end value is the last sample before the first step, in
     // the second half of the interval, whose stages saw a friction sign flip.
@@ -126,7 +135,9 @@ class SummaryRecorder {
   }
 
   Series& series_;
-  std::array<ForceStatistics, kForceChannelLast - kForceChannelFirst + 1> forces_{};
+  static constexpr size_t kForceChannels = kForceChannelLast - kForceChannelFirst + 1;
+  double min_[kForceChannels] = {}, max_[kForceChannels] = {}, end_[kForceChannels] = {};
+  double time_of_min_[kForceChannels] = {}, time_of_max_[kForceChannels] = {};
   double max_phi1_dot_ = 0.0;
 };
 

@@ -65,6 +65,12 @@ Result<std::unique_ptr<SwingplateServer>> SwingplateServer::Start(const ServerOp
   builder.AddListeningPort(options.listen, *credentials, &s->port_);
   builder.SetMaxReceiveMessageSize(static_cast<int>(
       std::min<uint64_t>(options.limits.max_message_bytes, INT32_MAX)));
+  if (options.max_connection_age.count() > 0) {
+    builder.AddChannelArgument(GRPC_ARG_MAX_CONNECTION_AGE_MS,
+                               static_cast<int>(std::min<int64_t>(options.max_connection_age.count(), INT32_MAX)));
+    // No forced close afterwards: a stream in progress keeps its connection.
+    builder.AddChannelArgument(GRPC_ARG_MAX_CONNECTION_AGE_GRACE_MS, INT32_MAX);
+  }
   builder.RegisterService(s->simulation_.get());
   builder.RegisterService(s->job_service_.get());
   s->server_ = builder.BuildAndStart();

@@ -30,13 +30,17 @@ namespace swingplate::service {
 
 struct ServerOptions {
   std::string listen = "127.0.0.1:50051";  // host:port; port 0 picks a free port
-  unsigned threads = 0;                    // workers; 0 = the machine's cores
+  unsigned threads = 0;                    // workers; 0 = the CPUs this process may use
   std::string db_path = "swingplate-jobs.sqlite";
   ServiceLimits limits;
   std::string tls_cert_file;  // PEM; both or neither
   std::string tls_key_file;
   size_t stream_queue_messages = 8;
   std::chrono::milliseconds park_after{100};
+  // Connections older than this get an HTTP/2 GOAWAY, so long-lived clients
+  // reconnect and a load balancer can spread them over new replicas. Calls
+  // in flight on the old connection run to completion. 0 = no limit.
+  std::chrono::milliseconds max_connection_age{0};
 };
 
 class SimulationServiceImpl;

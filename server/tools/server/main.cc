@@ -74,6 +74,12 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   app.add_option("--log-level", log_level, "debug, info, warning, error or off")->capture_default_str();
+  double max_connection_age_s = 0.0;
+  app.add_option("--max-connection-age", max_connection_age_s,
+                 "seconds after which a client connection is asked to reconnect (GOAWAY; calls in flight "
+                 "finish), so long-lived clients spread over new replicas; 0 = never")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--tls-cert", options.tls_cert_file, "PEM certificate chain (enables TLS, with --tls-key)")
       ->check(CLI::ExistingFile);
   app.add_option("--tls-key", options.tls_key_file, "PEM private key")->check(CLI::ExistingFile);
@@ -108,6 +114,7 @@ int main(int argc, char** argv) {
   }
   swingplate::service::SetLogLevel(*level);
   TuneMalloc();
+  options.max_connection_age = std::chrono::milliseconds(static_cast<long>(max_connection_age_s * 1000));
 
   if (!InstallSignalHandlers()) {
     std::cerr << "swingplate-server: cannot install signal handlers\n";

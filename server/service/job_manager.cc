@@ -202,6 +202,11 @@ void JobManager::RunJobPoint(const std::shared_ptr<RunningJob>& job, uint64_t in
     std::lock_guard<std::mutex> lock(job->mu);
     job_id = job->job.job_id();
     window = job->window;
+    // A point that finishes after the cancel is not recorded: the job's
+    // results are exactly those stored before it turned CANCELLED (under
+    // this mutex), so a watcher that sees the final state has seen them all
+    // and GetJobResults returns the same set.
+    if (job->cancelled) return;
     if (s.ok()) {
       ++job->done;
       *job->job.mutable_progress() = job->clock.Make(job->done);

@@ -201,6 +201,41 @@ TEST_F(JobsTest, CancelStopsARunningJob) {
   EXPECT_EQ(jobs().CancelJob(&c2, cancel, &cancelled).error_code(), grpc::StatusCode::NOT_FOUND);
 }
 
+// Cancelling while points are finishing: the watch that follows and
+// GetJobResults agree on the results, every time (a point that completes
+// after the cancel is not recorded, so none can slip in after the watch ended).
+TEST_F(JobsTest, AfterACancelWatchAndResultsAgree) {
+  for (int round = 0; round < 30; ++round) {
+    v1::SubmitJobRequest request = SweepJob("race-" + std::to_string(round), 2000, 0.001);
+    v1::Job job;
+    ASSERT_TRUE(Submit(jobs(), request, &job).ok());
+    // A live watcher while the job is cancelled under it.
+    Watched watched;
+    std::thread watcher([&] { watched = Watch(jobs(), job.job_id()); });
+    std::this_thread::sleep_for(std::chrono::microseconds(300 * (round % 10)));
+    v1::CancelJobRequest cancel;
+    cancel.set_job_id(job.job_id());
+    v1::Job cancelled;
+    grpc::ClientContext context;
+    ASSERT_TRUE(jobs().CancelJob(&context, cancel, &cancelled).ok());
+    watcher.join();
+    ASSERT_TRUE(watched.status.ok()) << watched.status.error_message();
+    EXPECT_TRUE(server_->WaitUntilIdle(std::chrono::seconds(5)));
+    std::set<uint32_t> stored;
+    v1::GetJobResultsRequest fetch;
+    fetch.set_job_id(job.job_id());
+    fetch.set_page_size(10000);
+    v1::GetJobResultsResponse page;
+    grpc::ClientContext c2;
+    ASSERT_TRUE(jobs().GetJobResults(&c2, fetch, &page).ok());
+    for (const v1::PointResult& r : page.results()) stored.insert(r.index());
+    std::set<uint32_t> seen;
+    for (const v1::PointResult& r : watched.results) seen.insert(r.index());
+    EXPECT_EQ(seen, stored) << "round " << round;
+    EXPECT_EQ(watched.results.size(), seen.size()) << "no duplicates";
+  }
+}
+
 TEST_F(JobsTest, SingleScenarioJob) {
   v1::SubmitJobRequest request;
   request.set_request_id("single");

@@ -26,33 +26,40 @@ void StoreLittleEndian(const double* values, size_t n, char* out) {
 
 ColumnBatch::ColumnBatch(std::vector<int> channels, uint32_t capacity)
     : channels_(std::move(channels)), capacity_(std::max(1u, capacity)) {
-  wire_.resize(size_t{capacity_} * channels_.size() * sizeof(double));
+  all_channels_ = channels_.size() == static_cast<size_t>(kNumChannels);
+  for (size_t c = 0; all_channels_ && c < channels_.size(); ++c) all_channels_ = channels_[c] == static_cast<int>(c);
+  rows_.resize(size_t{capacity_} * channels_.size());
 }
 
 void ColumnBatch::Append(const SampleValues& sample) {
-  char* out = wire_.data() + size_t{count_} * sizeof(double);
-  const size_t column_bytes = size_t{capacity_} * sizeof(double);
-  for (size_t c = 0; c < channels_.size(); ++c) {
-    StoreLittleEndian(&sample[static_cast<size_t>(channels_[c])], 1, out + c * column_bytes);
+  double* row = rows_.data() + size_t{count_} * channels_.size();
+  if (all_channels_) {
+    std::memcpy(row, sample.data(), sizeof(double) * static_cast<size_t>(kNumChannels));
+  } else {
+    for (size_t c = 0; c < channels_.size(); ++c) row[c] = sample[static_cast<size_t>(channels_[c])];
   }
   ++count_;
 }
 
 void ColumnBatch::MoveInto(v1::SampleBatch* batch) {
   batch->set_count(count_);
-  if (count_ < capacity_) {
-    // Close the gaps: column c moves from offset c*capacity to c*count.
-    char* data = wire_.data();
-    for (size_t c = 1; c < channels_.size(); ++c) {
-      std::memmove(data + c * count_ * sizeof(double), data + c * capacity_ * sizeof(double),
-                   size_t{count_} * sizeof(double));
-    }
-    wire_.resize(size_t{count_} * channels_.size() * sizeof(double));
-  }
-  batch->set_data(std::move(wire_));
-  wire_.clear();
-  wire_.resize(size_t{capacity_} * channels_.size() * sizeof(double));
+  batch->set_data(reinterpret_cast<const char*>(rows_.data()), size_t{count_} * channels_.size() * sizeof(double));
   count_ = 0;
+}
+
+void ToWireLayout(v1::SampleBatch* batch, size_t channels) {
+  const size_t count = batch->count();
+  if (count == 0 || channels == 0) return;
+  const std::string& rows = batch->data();
+  std::vector<double> values(count * channels);
+  std::memcpy(values.data(), rows.data(), values.size() * sizeof(double));
+  std::string wire(values.size() * sizeof(double), '\0');
+  std::vector<double> column(count);
+  for (size_t c = 0; c < channels; ++c) {
+    for (size_t i = 0; i < count; ++i) column[i] = values[i * channels + c];
+    StoreLittleEndian(column.data(), count, wire.data() + c * count * sizeof(double));
+  }
+  batch->set_data(std::move(wire));
 }
 
 void PackColumns(const std::vector<std::vector<double>>& columns, uint32_t stride,

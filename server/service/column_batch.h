@@ -2,9 +2,12 @@
 // count * channels little-endian IEEE-754 doubles, channel-major (column c
 // occupies bytes [8*c*count, 8*(c+1)*count)).
 //
-// ColumnBatch (streaming) writes each sample straight into a buffer laid out
-// as the wire format for `capacity` samples, so a full batch moves into its
-// message without a copy (a partial last batch is compacted in place).
+// ColumnBatch (streaming) collects samples row by row (one contiguous copy
+// per sample on the solver's thread) and hands them over still row-major;
+// ToWireLayout() transposes a batch into the wire format just before it is
+// written, on the thread that writes it. Why: the column-major scatter (one
+// store per channel into as many cache lines) cost the solver thread ~4 % of
+// a full-resolution run; the transposition is the same work, done off it.
 // PackColumns packs whole-run histories held as per-channel vectors.
 //
 // Thread safety: none; one owner at a time.
@@ -28,16 +31,23 @@ class ColumnBatch {
   bool full() const { return count_ == capacity_; }
   void Clear() { count_ = 0; }
 
-  // Sets batch->count and batch->data (first_sample and sequence are the
-  // caller's) and leaves this batch empty.
+  // Sets batch->count and batch->data, the data still row-major (count rows
+  // of channels doubles): ToWireLayout() must run before it is sent. Leaves
+  // this batch empty. first_sample and sequence are the caller's.
   void MoveInto(v1::SampleBatch* batch);
 
  private:
   std::vector<int> channels_;
+  bool all_channels_;  // channels_ is 0, 1, ..., kNumChannels - 1: one memcpy per sample
   uint32_t capacity_;
   uint32_t count_ = 0;
-  std::string wire_;  // column c at doubles [c * capacity_, c * capacity_ + count_)
+  std::vector<double> rows_;  // capacity_ rows of channels_.size() values, reused
 };
+
+// Transposes the row-major data MoveInto() left in `batch` (count rows of
+// `channels` values) into the wire format: count * channels little-endian
+// doubles, channel-major.
+void ToWireLayout(v1::SampleBatch* batch, size_t channels);
 
 // Packs every `stride`-th value of equally long columns into `batch`.
 void PackColumns(const std::vector<std::vector<double>>& columns, uint32_t stride,

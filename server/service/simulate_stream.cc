@@ -298,6 +298,10 @@ grpc::ServerWriteReactor<v1::SimulateResponse>* StartSimulate(grpc::CallbackServ
                                  std::to_string(env.limits.max_message_bytes)));
     return ends.reactor;
   }
+  // Batches leave the solver row-major; the writing thread transposes them.
+  ends.outlet->SetPrepare([channels = layout.channels.size()](v1::SimulateResponse* response) {
+    if (response->has_batch()) ToWireLayout(response->mutable_batch(), channels);
+  });
   auto call = std::make_shared<SimulateCall>(env, std::move(scenario).value(),
                                              request.scenario().label(), std::move(layout),
                                              batch_size, request.resume_from_sample(),

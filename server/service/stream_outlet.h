@@ -83,6 +83,12 @@ class StreamOutlet {
     return true;
   }
 
+  // `prepare` runs on each message just before it is written, on the thread
+  // that writes it (the writer pool or a gRPC thread, never the producer's
+  // except for its forced tail): the place for work that should stay off the
+  // producer. Set it before the first Push.
+  void SetPrepare(std::function<void(Response*)> prepare) { prepare_ = std::move(prepare); }
+
   // Blocks up to `timeout` for room in the queue; false on timeout or cancel.
   bool WaitForSpace(std::chrono::milliseconds timeout) {
     std::unique_lock<std::mutex> lock(mu_);
@@ -166,7 +172,7 @@ class StreamOutlet {
 
   // What to do outside the lock after a state change.
   struct Action {
-    const Response* write = nullptr;
+    Response* write = nullptr;
     std::optional<grpc::Status> finish;
     std::function<void()> resume;
     std::function<void()> cancel_hook;
@@ -213,12 +219,14 @@ class StreamOutlet {
   void Perform(Action action, bool defer_write = false) {
     if (action.write != nullptr) {
       // The reactor stays alive: no Finish() until this write's OnWriteDone().
+      // The outlet outlives the write (the reactor owns it until OnDone).
       Reactor* reactor = reactor_;
-      const Response* message = action.write;
-      if (!defer_write || writer_ == nullptr ||
-          !writer_->Submit([reactor, message] { reactor->StartWrite(message); })) {
+      Response* message = action.write;
+      auto write = [this, reactor, message] {
+        if (prepare_) prepare_(message);
         reactor->StartWrite(message);
-      }
+      };
+      if (!defer_write || writer_ == nullptr || !writer_->Submit(write)) write();
     }
     if (action.finish) reactor_->Finish(*action.finish);
     if (action.resume) action.resume();
@@ -273,6 +281,7 @@ class StreamOutlet {
   grpc::Status final_status_;
   std::function<void()> resume_;
   std::function<void()> cancel_hook_;
+  std::function<void(Response*)> prepare_;
 };
 
 }  // namespace swingplate::service

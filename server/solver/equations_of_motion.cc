@@ -63,7 +63,8 @@ FrictionOutcome EquationsOfMotion::Evaluate(const State& y, State* dydt, bool co
   eval_.signs = FrictionSigns(eval_.kinematics.theta_rate);
   if (eval_.signs != step_signs_) signs_changed_in_step_ = true;
   const Vector6 start = eval_.signs.cwiseProduct(PredictedMagnitudes());
-  solver_.Solve(eval_.loads, eval_.signs, start, &eval_.friction);
+  // Hinge forces are read only from step-end evaluations (samples).
+  solver_.Solve(eval_.loads, eval_.signs, start, &eval_.friction, /*with_forces=*/step_end);
   ++evaluations_;
   iterations_ += eval_.friction.iterations;
   max_iterations_ = std::max(max_iterations_, eval_.friction.iterations);

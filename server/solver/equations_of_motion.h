@@ -55,7 +55,8 @@ class EquationsOfMotion {
   // step's start): its trig comes from libm and is the reference for the
   // next step's stages, whose trig is advanced from it by the addition
   // theorems (AngleTrig::Advanced; exact libm values at every step start, so
-  // nothing accumulates from step to step).
+  // nothing accumulates from step to step). Only a step-end evaluation
+  // computes the hinge forces (last().friction.forces; NaN otherwise).
   FrictionOutcome Evaluate(const State& y, State* dydt, bool compute_angles, bool step_end = true);
 
   const Evaluation& last() const { return eval_; }

@@ -61,14 +61,15 @@ Eigen::Matrix<double, 6, 6> FrictionSolver::MapJacobian(const AffineLoads& loads
 }
 
 void FrictionSolver::Solve(const AffineLoads& loads, const Vector6& signs, const Vector6& start,
-                           FrictionSolution* out) const {
+                           FrictionSolution* out, bool with_forces) const {
   out->torques = start;
   out->iterations = 0;
   out->contraction_bound = ContractionBound(loads, signs);
   if (method_ == FrictionMethod::kNewton) {
     SolveNewton(loads, signs, out);
   } else {
-    SolveFixedPoint(loads, signs, out);
+    // The uniqueness check below needs the forces when kappa >= 1.
+    SolveFixedPoint(loads, signs, with_forces || out->contraction_bound >= 1.0, out);
   }
   if (out->outcome == FrictionOutcome::kConverged && out->contraction_bound >= 1.0) {
     // Uniqueness is not guaranteed: a solution where I - df/dM has a
@@ -81,7 +82,8 @@ void FrictionSolver::Solve(const AffineLoads& loads, const Vector6& signs, const
   }
 }
 
-void FrictionSolver::SolveFixedPoint(const AffineLoads& loads, const Vector6& signs, FrictionSolution* out) const {
+void FrictionSolver::SolveFixedPoint(const AffineLoads& loads, const Vector6& signs, bool with_forces,
+                                     FrictionSolution* out) const {
   const double kappa = out->contraction_bound;
   // Largest correction that still proves the error of the new iterate <= tol.
   const double accept = kappa < 1.0 ? std::max(tolerance_, tolerance_ * (1.0 - kappa) / std::max(kappa, 1e-300))
@@ -120,8 +122,12 @@ void FrictionSolver::SolveFixedPoint(const AffineLoads& loads, const Vector6& si
     }
     if (done) {
       out->torques = m;
-      out->forces = loads.force0;
-      for (int c = 0; c < 6; ++c) out->forces += loads.force_gain.col(c) * m[c];
+      if (with_forces) {
+        out->forces = loads.force0;
+        for (int c = 0; c < 6; ++c) out->forces += loads.force_gain.col(c) * m[c];
+      } else {
+        out->forces.setConstant(std::numeric_limits<double>::quiet_NaN());
+      }
       out->outcome = FrictionOutcome::kConverged;
       return;
     }

@@ -27,7 +27,7 @@ enum class FrictionOutcome { kConverged, kNotConverged, kLocking };
 
 struct FrictionSolution {
   Vector6 torques = Vector6::Zero();  // M_j [N m], signed as eq 11
-  Vector12 forces = Vector12::Zero(); // N_j, T_j at the solution
+  Vector12 forces = Vector12::Zero(); // N_j, T_j at the solution (NaN unless requested, see Solve)
   int iterations = 0;
   double last_correction = 0.0;       // max |M change| of the last iteration
   double contraction_bound = 0.0;     // kappa
@@ -49,15 +49,19 @@ class FrictionSolver {
       : law_(law), method_(method), tolerance_(tolerance), max_iterations_(max_iterations) {}
 
   // `start` is the first iterate M[0] (the paper uses M_j0; the run loop
-  // warm-starts from the previous solution).
-  void Solve(const AffineLoads& loads, const Vector6& signs, const Vector6& start, FrictionSolution* out) const;
+  // warm-starts from the previous solution). With with_forces = false a
+  // converged fixed-point solution leaves `forces` NaN: the intermediate
+  // Runge-Kutta stages need only the torques, and the final 12x6 product
+  // was a twentieth of their cost.
+  void Solve(const AffineLoads& loads, const Vector6& signs, const Vector6& start, FrictionSolution* out,
+             bool with_forces = true) const;
 
   // f(M): the right-hand side of eq 11 for given torques.
   Vector6 Map(const AffineLoads& loads, const Vector6& signs, const Vector6& torques) const;
 
  private:
   double ContractionBound(const AffineLoads& loads, const Vector6& signs) const;
-  void SolveFixedPoint(const AffineLoads& loads, const Vector6& signs, FrictionSolution* out) const;
+  void SolveFixedPoint(const AffineLoads& loads, const Vector6& signs, bool with_forces, FrictionSolution* out) const;
   void SolveNewton(const AffineLoads& loads, const Vector6& signs, FrictionSolution* out) const;
   // df/dM at M (6x6).
   Eigen::Matrix<double, 6, 6> MapJacobian(const AffineLoads& loads, const Vector6& signs, const Vector12& forces) const;

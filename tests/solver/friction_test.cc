@@ -57,6 +57,38 @@ TEST(Friction, FixedPointAndNewtonGiveTheSameTorques) {
   }
 }
 
+// The intermediate Runge-Kutta stages skip the hinge forces: the torques and
+// the iteration are exactly those of a full solve, and the forces are NaN
+// (never a stale value that looks valid).
+TEST(Friction, SolvingWithoutForcesChangesOnlyTheForces) {
+  Scenario s = PaperScenario(Preset::kPaperReproduction, 5e8, 1e-4, 0.0, 0.1, 0.025);
+  const Parameters& p = s.parameters;
+  const FrictionLaw law = FrictionLaw::FromParameters(p);
+  const FrictionSolver solver(law, FrictionMethod::kFixedPoint, 1e-9, 200);
+  int compared = 0;
+  for (const auto& [q, qd] : TrajectoryStates(s, 41)) {
+    Kinematics k;
+    EvaluateKinematics(p, q, qd, &k, false);
+    AffineLoads loads;
+    LagrangeLoads(p, k, &loads);
+    const Vector6 signs = FrictionSigns(k.theta_rate);
+    FrictionSolution full, torques_only;
+    solver.Solve(loads, signs, law.torque, &full);
+    solver.Solve(loads, signs, law.torque, &torques_only, /*with_forces=*/false);
+    ASSERT_EQ(full.outcome, FrictionOutcome::kConverged);
+    ASSERT_EQ(torques_only.outcome, FrictionOutcome::kConverged);
+    EXPECT_EQ(full.torques, torques_only.torques);
+    EXPECT_EQ(full.iterations, torques_only.iterations);
+    EXPECT_TRUE(full.forces.allFinite());
+    EXPECT_TRUE(torques_only.forces.array().isNaN().all());
+    // The full solve's forces are the reactions at its torques (eq 14).
+    const Vector12 reactions = loads.force0 + loads.force_gain * full.torques;
+    EXPECT_LT((full.forces - reactions).cwiseAbs().maxCoeff(), 1e-9 * reactions.cwiseAbs().maxCoeff());
+    ++compared;
+  }
+  EXPECT_GT(compared, 20);
+}
+
 TEST(Friction, TorqueOpposesRelativeRotationAndHasEq11Magnitude) {
   Scenario s = PaperScenario(Preset::kPaperReproduction, 5e8, 1e-4, 0.0, 0.1, 0.05, 100.0);
   testing::RecordingSink sink;

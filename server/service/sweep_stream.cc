@@ -98,6 +98,9 @@ class SweepCall : public std::enable_shared_from_this<SweepCall> {
     if (outlet_->cancelled() || response.point().summary().status() == v1::RUN_STATUS_CANCELLED) {
       return window_->Stop();
     }
+    // Counted and queued under one lock, so that `done` rises by one with
+    // every message even when two workers finish at once.
+    std::lock_guard<std::mutex> lock(progress_mu_);
     *response.mutable_progress() = clock_.Make(done_.fetch_add(1) + 1);
     outlet_->Push(std::move(response), /*force=*/true);
   }
@@ -122,6 +125,7 @@ class SweepCall : public std::enable_shared_from_this<SweepCall> {
   const ProgressClock clock_;
   std::shared_ptr<TaskWindow> window_;
   std::atomic<uint64_t> done_{0};
+  std::mutex progress_mu_;  // orders the progress counts with the pushes
   std::atomic<uint64_t> samples_sent_{0};
   std::mutex mu_;
   grpc::Status error_;

@@ -26,6 +26,20 @@ std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> TrajectoryStates(const 
   return states;
 }
 
+// The affine loads and friction signs at one state (what every solve needs).
+struct SolveInputs {
+  AffineLoads loads;
+  Vector6 signs;
+};
+SolveInputs InputsAt(const Parameters& p, const Eigen::Vector3d& q, const Eigen::Vector3d& qd) {
+  Kinematics k;
+  EvaluateKinematics(p, q, qd, &k, false);
+  SolveInputs in;
+  LagrangeLoads(p, k, &in.loads);
+  in.signs = FrictionSigns(k.theta_rate);
+  return in;
+}
+
 TEST(Friction, FixedPointAndNewtonGiveTheSameTorques) {
   for (double r : {0.025, 0.05}) {
     for (double dl : {-1e-4, 0.0, 1e-4}) {
@@ -36,11 +50,7 @@ TEST(Friction, FixedPointAndNewtonGiveTheSameTorques) {
       const FrictionSolver newton(law, FrictionMethod::kNewton, 1e-12, 50);
       int compared = 0;
       for (const auto& [q, qd] : TrajectoryStates(s, 37)) {
-        Kinematics k;
-        EvaluateKinematics(p, q, qd, &k, false);
-        AffineLoads loads;
-        LagrangeLoads(p, k, &loads);
-        const Vector6 signs = FrictionSigns(k.theta_rate);
+        const auto [loads, signs] = InputsAt(p, q, qd);
         FrictionSolution a, b;
         fixed_point.Solve(loads, signs, law.torque, &a);
         newton.Solve(loads, signs, law.torque, &b);
@@ -67,11 +77,7 @@ TEST(Friction, SolvingWithoutForcesChangesOnlyTheForces) {
   const FrictionSolver solver(law, FrictionMethod::kFixedPoint, 1e-9, 200);
   int compared = 0;
   for (const auto& [q, qd] : TrajectoryStates(s, 41)) {
-    Kinematics k;
-    EvaluateKinematics(p, q, qd, &k, false);
-    AffineLoads loads;
-    LagrangeLoads(p, k, &loads);
-    const Vector6 signs = FrictionSigns(k.theta_rate);
+    const auto [loads, signs] = InputsAt(p, q, qd);
     FrictionSolution full, torques_only;
     solver.Solve(loads, signs, law.torque, &full);
     solver.Solve(loads, signs, law.torque, &torques_only, /*with_forces=*/false);

@@ -129,7 +129,8 @@ class SimulateCall : public std::enable_shared_from_this<SimulateCall> {
     v1::SimulateResponse summary;
     *summary.mutable_summary() = convert::ToMessage(*result);
     summary.mutable_summary()->set_label(label_);
-    outlet_->PushLast(std::move(summary), grpc::Status::OK);
+    outlet_->Push(std::move(summary), /*force=*/true, /*defer_write=*/false);
+    outlet_->Close(grpc::Status::OK);
   }
 
   // Works out the effective decimation and sends the StreamHeader.

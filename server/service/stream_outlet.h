@@ -17,12 +17,6 @@
 // socket syscalls do not run on the solver's worker; writes chained from
 // OnWriteDone() start on the gRPC thread that completed the previous one.
 //
-// Finishing: the last queued message and the final status go out together
-// (StartWriteAndFinish, one write batch) when the stream was closed before
-// that message was started; PushLast() arranges that for a producer that
-// knows its last message. Why: a short stream (a 1 ms semicycle) paid a whole
-// extra round of completion-queue work for a separate Finish.
-//
 // Lifetime: Create() returns the reactor for the handler to hand to gRPC and
 // a shared_ptr the producer keeps. The reactor deletes itself in OnDone(); the
 // outlet never touches it after Finish() (the decision to write or finish is
@@ -87,26 +81,6 @@ class StreamOutlet {
     }
     Perform(std::move(action), defer_write);
     return true;
-  }
-
-  // Queues `message` as the stream's last and closes it with `status` (as
-  // Push(force) followed by Close, but atomically, so the two leave in one
-  // write). Ignored after Close(); after cancellation it only closes.
-  void PushLast(Response&& message, grpc::Status status, bool defer_write = false) {
-    Action action;
-    {
-      std::lock_guard<std::mutex> lock(mu_);
-      if (closing_) return;
-      closing_ = true;
-      final_status_ = std::move(status);
-      if (!cancelled_) {
-        Count(message, +1);
-        queue_.push_back(std::move(message));
-        high_water_ = std::max(high_water_, queue_.size());
-      }
-      action = AdvanceLocked();
-    }
-    Perform(std::move(action), defer_write);
   }
 
   // `prepare` runs on each message just before it is written, on the thread
@@ -199,7 +173,7 @@ class StreamOutlet {
   // What to do outside the lock after a state change.
   struct Action {
     Response* write = nullptr;
-    std::optional<grpc::Status> finish;  // with `write`: StartWriteAndFinish
+    std::optional<grpc::Status> finish;
     std::function<void()> resume;
     std::function<void()> cancel_hook;
   };
@@ -226,12 +200,6 @@ class StreamOutlet {
       queue_.pop_front();
       write_in_flight_ = true;
       action.write = &in_flight_;
-      if (queue_.empty() && closing_) {
-        // The last message: write it and finish in one batch (no OnWriteDone
-        // follows; the reactor stays alive until OnDone).
-        finished_ = true;
-        action.finish = final_status_;
-      }
       cv_.notify_all();
     } else if (closing_) {
       finished_ = true;
@@ -254,15 +222,9 @@ class StreamOutlet {
       // The outlet outlives the write (the reactor owns it until OnDone).
       Reactor* reactor = reactor_;
       Response* message = action.write;
-      std::optional<grpc::Status> finish = std::move(action.finish);
-      action.finish.reset();
-      auto write = [this, reactor, message, finish] {
+      auto write = [this, reactor, message] {
         if (prepare_) prepare_(message);
-        if (finish) {
-          reactor->StartWriteAndFinish(message, grpc::WriteOptions(), *finish);
-        } else {
-          reactor->StartWrite(message);
-        }
+        reactor->StartWrite(message);
       };
       if (!defer_write || writer_ == nullptr || !writer_->Submit(write)) write();
     }

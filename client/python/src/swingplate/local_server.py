@@ -8,7 +8,12 @@ directory or the repository this file was installed from.
 
 On Linux the server gets SIGTERM when the process (strictly: the thread)
 that started it dies, so a killed test run leaves no servers behind; start it
-from a thread that lives as long as you need the server.
+from a thread that lives as long as you need the server. That is done with
+util-linux's `setpriv --pdeathsig`, not with a Python preexec_fn: a preexec_fn
+forces a real fork(), which runs gRPC's fork handlers in this process, and
+with gRPC threads busy they abort it (grpc 1.51: "assertion failed:
+state_ == FAILED" in thd.h, seen under load). Without one, subprocess starts
+the child with vfork, which runs no fork handlers.
 
 Thread safety: one LocalServer per thread; stop()/kill() are idempotent.
 """
@@ -26,16 +31,15 @@ from pathlib import Path
 from typing import List, Optional, Sequence
 
 _BINARY = "swingplate-server"
-_PR_SET_PDEATHSIG = 1
 
 
-def _die_with_parent() -> None:
-    """preexec_fn: SIGTERM the server when its parent dies (Linux prctl)."""
-    try:
-        import ctypes
-        ctypes.CDLL(None, use_errno=True).prctl(_PR_SET_PDEATHSIG, signal.SIGTERM)
-    except (OSError, AttributeError):  # not Linux: the caller has to stop() it
-        pass
+def _die_with_parent_prefix() -> List[str]:
+    """A command prefix that has the server SIGTERMed when its parent dies,
+    or [] where there is no setpriv (not Linux: the caller has to stop() it)."""
+    if not sys.platform.startswith("linux"):
+        return []
+    setpriv = shutil.which("setpriv")
+    return [setpriv, "--pdeathsig", "TERM", "--"] if setpriv else []
 
 
 def find_server_binary(binary: Optional[str] = None) -> str:
@@ -81,9 +85,9 @@ class LocalServer:
         port = self.port if self.port is not None else self.requested_port
         log = open(self.log_path, "ab")
         self.process = subprocess.Popen(
-            [self.binary, "--listen", f"127.0.0.1:{port}", "--db", self.db, *self.args],
-            stdout=subprocess.PIPE, stderr=log, env=self.env,
-            preexec_fn=_die_with_parent if sys.platform.startswith("linux") else None)
+            [*_die_with_parent_prefix(), self.binary, "--listen", f"127.0.0.1:{port}", "--db", self.db,
+             *self.args],
+            stdout=subprocess.PIPE, stderr=log, env=self.env)
         log.close()
         found: List[int] = []
         ready = threading.Event()

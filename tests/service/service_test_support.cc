@@ -6,6 +6,7 @@
 #include <grpcpp/generic/generic_stub.h>
 #include <poll.h>
 #include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -79,23 +80,34 @@ bool InProcessServer::WaitUntilIdle(std::chrono::milliseconds timeout) {
 }
 
 ChildServer::ChildServer(std::vector<std::string> args) {
+  // posix_spawn, not fork: this test process runs gRPC threads, and a fork
+  // copies their locks mid-use (and would run any fork handlers); spawning
+  // runs nothing of this process in the child.
   int out[2];
   if (pipe(out) != 0) return;
-  pid_ = fork();
-  if (pid_ == 0) {
-    dup2(out[1], STDOUT_FILENO);
-    const int null = open("/dev/null", O_WRONLY);
-    if (std::getenv("SWINGPLATE_TEST_SERVER_LOGS") == nullptr) dup2(null, STDERR_FILENO);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, out[1], STDOUT_FILENO);
+  if (std::getenv("SWINGPLATE_TEST_SERVER_LOGS") == nullptr) {
+    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  }
+  posix_spawn_file_actions_addclose(&actions, out[0]);
+  posix_spawn_file_actions_addclose(&actions, out[1]);
+  std::vector<std::string> all = {SWINGPLATE_SERVER_BINARY, "--listen", "127.0.0.1:0"};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) {
+    ADD_FAILURE() << "posix_spawn " << argv[0] << ": " << std::strerror(spawned);
     close(out[0]);
     close(out[1]);
-    std::vector<std::string> all = {SWINGPLATE_SERVER_BINARY, "--listen", "127.0.0.1:0"};
-    all.insert(all.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (std::string& a : all) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    _exit(127);
+    return;
   }
+  pid_ = pid;
   close(out[1]);
   // Read "LISTENING <port>\n" (10 s at most).
   std::string line;

@@ -68,8 +68,10 @@ void PrintSummaryTable(std::ostream& out, const v1::Summary& s) {
   }
   const auto& st = s.stats();
   out << "\nsolver\n";
-  out << Format("  %llu steps (%llu rejected), %llu friction solves, %.2f iterations per solve (max %u)\n",
+  out << Format("  %llu steps (%llu rejected, %llu over friction switches), %llu friction solves, "
+                "%.2f iterations per solve (max %u)\n",
                 static_cast<unsigned long long>(st.steps()), static_cast<unsigned long long>(st.rejected_steps()),
+                static_cast<unsigned long long>(st.switch_steps()),
                 static_cast<unsigned long long>(st.evaluations()),
                 st.evaluations() ? static_cast<double>(st.friction_iterations()) / st.evaluations() : 0.0,
                 st.max_friction_iterations());

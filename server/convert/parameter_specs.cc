@@ -108,6 +108,7 @@ std::vector<ParameterSpec> BuildSpecs() {
   add("solver.relative_tolerance", "1", kPositive, "DP45 error control, relative");
   add("solver.absolute_tolerance", "1", kPositive, "DP45 error control, absolute (state units)");
   add("solver.max_step_s", "s", kStep, "DP45 largest step");
+  add("solver.min_step_s", "s", kStep, "DP45 smallest step: a step rejected below it ends the run");
 
   add_integer("stop.semicycles", 1, 1000, "STOP_SEMICYCLES: number of reversals of phi1dot");
   add("stop.final_time_s", "s", kPositive, "STOP_FINAL_TIME: end time");

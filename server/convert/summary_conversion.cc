@@ -51,6 +51,7 @@ void Fill(const MemberForceAnalysis& in, int channel, v1::MemberForceAnalysis* o
 void Fill(const SolverStatistics& in, v1::SolverStatistics* out) {
   out->set_steps(static_cast<uint64_t>(in.steps));
   out->set_rejected_steps(static_cast<uint64_t>(in.rejected_steps));
+  out->set_switch_steps(static_cast<uint64_t>(in.switch_steps));
   out->set_evaluations(static_cast<uint64_t>(in.evaluations));
   out->set_friction_iterations(static_cast<uint64_t>(in.friction_iterations));
   out->set_max_friction_iterations(static_cast<uint32_t>(in.max_friction_iterations));

@@ -71,6 +71,9 @@ class EquationsOfMotion {
     stage_ = 0;
   }
   bool SignsChangedInStep() const { return signs_changed_in_step_; }
+  // An adaptive integrator retries a rejected step from the same start:
+  // from here on only the new attempt's evaluations count as "in the step".
+  void BeginAttempt() { signs_changed_in_step_ = false; }
   long evaluations() const { return evaluations_; }
   long iterations() const { return iterations_; }
   int max_iterations() const { return max_iterations_; }

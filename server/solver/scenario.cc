@@ -62,6 +62,8 @@ Status ValidateScenario(const Scenario& s) {
       return Status::InvalidArgument("solver.absolute_tolerance", "must be > 0");
     if (!std::isfinite(o.max_step) || !(o.max_step > 0) || o.max_step > 0.1)
       return Status::InvalidArgument("solver.max_step_s", "must be in (0, 0.1]");
+    if (!std::isfinite(o.min_step) || !(o.min_step > 0) || o.min_step > o.max_step)
+      return Status::InvalidArgument("solver.min_step_s", "must be in (0, solver.max_step_s]");
   }
 
   const StopCondition& st = s.stop;

@@ -247,17 +247,35 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
       if (!adaptive) {
         ok = RungeKutta4Step(f, step, y, k1, &y_next, &k_next);
       } else {
+        bool at_min_step = false;
         while (true) {
           double err = 0.0;
+          eom.BeginAttempt();
           ok = DormandPrinceStep(f, step, y, k1, opt.relative_tolerance, opt.absolute_tolerance, &y_next, &k_next, &err);
           const double factor = ok ? std::clamp(0.9 * std::pow(std::max(err, 1e-10), -0.2), 0.2, 5.0) : 0.25;
           if (ok && err <= 1.0) {
             h = std::min(step * factor, opt.max_step);
             break;
           }
+          if (ok && at_min_step && eom.SignsChangedInStep()) {
+            // A friction sign switches within min_step: the torques jump
+            // there (eq 11), the error estimate is O(1) at any step size,
+            // and the step is taken over the switch with an error of
+            // O(min_step x the jump); reported in the statistics.
+            ++summary.stats.switch_steps;
+            h = std::min(step * 5.0, opt.max_step);
+            break;
+          }
           ++summary.stats.rejected_steps;
+          if (at_min_step) {
+            ok = false;  // rejected at min_step: never accept a rejected step
+            break;
+          }
           step *= ok ? std::min(factor, 0.9) : 0.25;
-          if (step < opt.min_step) break;
+          if (step < opt.min_step) {
+            step = std::min(opt.min_step, t_limit - t);  // one last attempt at min_step
+            at_min_step = true;
+          }
         }
       }
       if (!ok) {

@@ -67,6 +67,10 @@ struct MemberForceAnalysis {
 struct SolverStatistics {
   long steps = 0;
   long rejected_steps = 0;            // adaptive integrator only
+  // Adaptive integrator only: steps of min_step taken over a friction sign
+  // switch (the right-hand side jumps there, so no step size meets the
+  // error tolerance; the error of such a step is O(min_step x the jump)).
+  long switch_steps = 0;
   long evaluations = 0;               // friction-system solves
   long friction_iterations = 0;       // summed over evaluations
   int max_friction_iterations = 0;    // largest per evaluation

@@ -94,6 +94,7 @@ class RandomScenarios {
     if (Coin()) o.set_relative_tolerance(Uniform(1e-12, 1e-4));
     if (Coin()) o.set_absolute_tolerance(Uniform(1e-14, 1e-6));
     if (Coin()) o.set_max_step_s(Uniform(1e-4, 0.1));
+    if (Coin()) o.set_min_step_s(Uniform(1e-12, 1e-4));  // <= the smallest max_step above
     v1::StopCondition& st = *m.mutable_stop();
     st.set_kind(static_cast<v1::StopKind>(Integer(0, 3)));
     if (Coin()) st.set_semicycles(static_cast<uint32_t>(Integer(1, 1000)));
@@ -178,7 +179,8 @@ TEST(RoundTrip, EveryFieldIsExplicit) {
   EXPECT_EQ(o.integrator(), v1::INTEGRATOR_RK4);
   EXPECT_EQ(o.formulation(), v1::FORMULATION_LAGRANGE);
   EXPECT_TRUE(o.has_friction_tolerance_nm() && o.has_friction_max_iterations() && o.has_step_s() &&
-              o.has_relative_tolerance() && o.has_absolute_tolerance() && o.has_max_step_s());
+              o.has_relative_tolerance() && o.has_absolute_tolerance() && o.has_max_step_s() &&
+              o.has_min_step_s());
   EXPECT_EQ(m.stop().kind(), v1::STOP_FIRST_SEMICYCLE);
   EXPECT_TRUE(m.stop().has_semicycles() && m.stop().has_final_time_s() && m.stop().has_max_time_s());
 }

@@ -53,6 +53,11 @@ const InvalidCase kInvalidCases[] = {
     {"ZeroStep", R"({"solver": {"step_s": 0}})", "solver.step_s"},
     {"NegativeStep", R"({"solver": {"step_s": -0.001}})", "solver.step_s"},
     {"HugeStep", R"({"solver": {"step_s": 0.2}})", "solver.step_s"},
+    {"ZeroMinStep", R"({"solver": {"integrator": "INTEGRATOR_DORMAND_PRINCE_45", "min_step_s": 0}})",
+     "solver.min_step_s"},
+    {"MinStepAboveMaxStep",
+     R"({"solver": {"integrator": "INTEGRATOR_DORMAND_PRINCE_45", "min_step_s": 2e-3, "max_step_s": 1e-3}})",
+     "solver.min_step_s"},
     // Hinge spacing: b1 + b2 <= 0, directly or through Db.
     {"HingeSpacingSumNegative", R"({"model": {"plate": {"b1_m": 0.5, "b2_m": -0.5}}})", "model.plate.b2_m"},
     {"HingeSpacingSumZero", R"({"model": {"plate": {"b1_m": 0, "b2_m": 0}}})", "model.plate.b1_m"},

@@ -56,6 +56,7 @@ Summary KnownSummary() {
   }
   s.stats.steps = 1016;
   s.stats.rejected_steps = 2;
+  s.stats.switch_steps = 3;
   s.stats.evaluations = 4065;
   s.stats.friction_iterations = 14201;
   s.stats.max_friction_iterations = 5;
@@ -132,6 +133,7 @@ TEST(SummaryConversion, EveryOtherFieldIsCopied) {
   }
   EXPECT_EQ(m.stats().steps(), 1016u);
   EXPECT_EQ(m.stats().rejected_steps(), 2u);
+  EXPECT_EQ(m.stats().switch_steps(), 3u);
   EXPECT_EQ(m.stats().evaluations(), 4065u);
   EXPECT_EQ(m.stats().friction_iterations(), 14201u);
   EXPECT_EQ(m.stats().max_friction_iterations(), 5u);

@@ -80,16 +80,21 @@ TEST(Simulation, TimeLimitIsReported) {
   EXPECT_NE(out->message.find("max_time_s"), std::string::npos);
 }
 
+// `rk4` with the adaptive integrator at the given tolerances.
+Scenario AdaptiveOf(const Scenario& rk4, double relative_tolerance, double absolute_tolerance) {
+  Scenario dp = rk4;
+  dp.solver.integrator = IntegratorKind::kDormandPrince45;
+  dp.solver.relative_tolerance = relative_tolerance;
+  dp.solver.absolute_tolerance = absolute_tolerance;
+  return dp;
+}
+
 TEST(Simulation, AdaptiveIntegratorAgreesWithRk4) {
   // Dl = +0.1 mm excites the 700-900 rad/s member modes, which RK4 at
   // h = 1e-3 damps numerically: compare with RK4 at h = 1e-4.
   Scenario rk4 = PaperScenario(Preset::kPaperReproduction, 5e8, 1e-4, 0.0);
   rk4.solver.step = 1e-4;
-  Scenario dp = rk4;
-  dp.solver.integrator = IntegratorKind::kDormandPrince45;
-  dp.solver.relative_tolerance = 1e-9;
-  dp.solver.absolute_tolerance = 1e-11;
-  const Result<Summary> a = Simulate(rk4), b = Simulate(dp);
+  const Result<Summary> a = Simulate(rk4), b = Simulate(AdaptiveOf(rk4, 1e-9, 1e-11));
   ASSERT_TRUE(a.ok() && b.ok());
   ASSERT_EQ(b->status, RunStatus::kOk) << b->message;
   EXPECT_NEAR(a->tau, b->tau, 2e-4);  // the root of phi1dot sits among friction sign flips
@@ -97,6 +102,40 @@ TEST(Simulation, AdaptiveIntegratorAgreesWithRk4) {
   EXPECT_NEAR(a->max_phi1_dot, b->max_phi1_dot, 1e-5);
   EXPECT_NEAR(a->force(kN2).max, b->force(kN2).max, 0.01 * a->force(kN2).max);
   EXPECT_GT(b->stats.steps, 100);
+}
+
+TEST(Simulation, AdaptiveStepBelowMinStepIsNonConvergenceNotARejectedStep) {
+  // A tolerance below round-off, which no step meets: every attempt is
+  // rejected, and the run must end with non-convergence at min_step instead
+  // of taking the last rejected step as if it had passed the error test.
+  Scenario dp = AdaptiveOf(PaperScenario(Preset::kPaperReproduction, 5e8, 1e-4, 0.0), 1e-17, 1e-19);
+  dp.solver.min_step = 1e-4;
+  const Result<Summary> out = Simulate(dp);
+  ASSERT_TRUE(out.ok());
+  EXPECT_EQ(out->status, RunStatus::kNonConvergence);
+  EXPECT_NE(out->message.find("min_step"), std::string::npos) << out->message;
+  EXPECT_GT(out->stats.rejected_steps, 0);
+  EXPECT_LT(out->stats.final_time, 1e-3);
+}
+
+TEST(Simulation, AdaptiveStepsOverFrictionSignSwitchesAndStaysAccurate) {
+  // From rest every friction sign switches from 0 at t = 0, and near tau
+  // phi1dot's sign switches: the torques jump (eq 11), so no step size meets
+  // a tight tolerance there. DP45 takes one min_step step over each switch
+  // (counted) and keeps its accuracy elsewhere: against RK4 at h = 1e-5.
+  Scenario rk4 = PaperScenario(Preset::kPaperReproduction, 5e8, 0.0, 0.0);
+  rk4.solver.step = 1e-5;
+  Scenario dp = AdaptiveOf(rk4, 1e-11, 1e-13);
+  dp.solver.step = 1e-4;  // DP45's first step
+  const Result<Summary> a = Simulate(rk4), b = Simulate(dp);
+  ASSERT_TRUE(a.ok() && b.ok());
+  ASSERT_EQ(b->status, RunStatus::kOk) << b->message;
+  EXPECT_GE(b->stats.switch_steps, 1);
+  EXPECT_LT(b->stats.switch_steps, 20);
+  EXPECT_NEAR(a->phi1_tau / kDeg, b->phi1_tau / kDeg, 1e-6);
+  EXPECT_NEAR(a->max_phi1_dot, b->max_phi1_dot, 1e-6);  // the largest sample: depends on where steps land
+  // The counter is the adaptive integrator's; RK4 steps over switches as the paper does.
+  EXPECT_EQ(a->stats.switch_steps, 0);
 }
 
 TEST(Simulation, NewtonEulerFormulationGivesTheSameRun) {

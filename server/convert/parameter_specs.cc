@@ -93,6 +93,9 @@ std::vector<ParameterSpec> BuildSpecs() {
       "added to the equilibrium's L1 (after the -Dl of start_short_by_delta_l); the total offset must be "
       "smaller than 10 % of l1");
   add("initial.equilibrium.phi7_offset_deg", "deg", kBelowRightAngle, "added to the equilibrium's phi7");
+  add("initial.equilibrium.phi1_dot_rad_s", "rad/s", kAny, "phi1dot(0) at the equilibrium position");
+  add("initial.equilibrium.l1_dot_m_s", "m/s", kAny, "L1dot(0) at the equilibrium position");
+  add("initial.equilibrium.phi7_dot_rad_s", "rad/s", kAny, "phi7dot(0) at the equilibrium position");
   add("initial.explicit_state.phi1_deg", "deg", kBelowRightAngle, "explicit phi1(0); |phi1| < 90");
   add("initial.explicit_state.l1_m", "m", kPositive,
       "explicit L1(0) = l1 + s1 (default l1); must be within 10 % of l1");

@@ -114,7 +114,7 @@ InitialCondition ResolveInitial(const v1::Scenario& message, const Parameters& p
   const bool start_short =
       e.has_start_short_by_delta_l() ? e.start_short_by_delta_l() : preset == Preset::kPaperReproduction;
   if (start_short) ic.l1_offset -= message.model().delta_l_m();
-  ic.velocity = Vector3::Zero();
+  ic.velocity = Vector3(e.phi1_dot_rad_s(), e.l1_dot_m_s(), e.phi7_dot_rad_s());
   return ic;
 }
 
@@ -226,12 +226,14 @@ v1::Scenario ToMessage(const Scenario& scenario, std::string_view label) {
     e.set_l1_dot_m_s(ic.velocity[1]);
     e.set_phi7_dot_rad_s(ic.velocity[2]);
   } else {
-    // Equilibrium has no velocity fields: a resolved equilibrium starts at rest.
     v1::Equilibrium& e = *out.mutable_initial()->mutable_equilibrium();
     e.set_phi1_deg(RadiansToDegrees(ic.phi1_0));
     e.set_l1_offset_m(ic.l1_offset);
     e.set_phi7_offset_deg(RadiansToDegrees(ic.phi7_offset));
-    e.set_start_short_by_delta_l(false);
+    e.set_start_short_by_delta_l(false);  // already in l1_offset
+    e.set_phi1_dot_rad_s(ic.velocity[0]);
+    e.set_l1_dot_m_s(ic.velocity[1]);
+    e.set_phi7_dot_rad_s(ic.velocity[2]);
   }
 
   const SolverOptions& o = scenario.solver;

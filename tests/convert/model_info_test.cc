@@ -44,7 +44,7 @@ TEST(ModelInfo, ListsEveryNumericScenarioFieldOnce) {
   const v1::ModelInfo info = BuildModelInfo();
   const auto by_field = ParametersByField(info);
   EXPECT_EQ(paths.size(), by_field.size());
-  EXPECT_EQ(paths.size(), 66u);  // 8 model + 6 plate + 3 x 7 link + 6 x 2 hinge + 3 + 6 initial + 7 solver + 3 stop
+  EXPECT_EQ(paths.size(), 69u);  // 8 model + 6 plate + 3 x 7 link + 6 x 2 hinge + 6 + 6 initial + 7 solver + 3 stop
   for (const std::string& path : paths) {
     auto it = by_field.find(path);
     ASSERT_NE(it, by_field.end()) << path;

@@ -162,6 +162,11 @@ TEST(InitialCondition, DegreesBecomeRadians) {
   EXPECT_EQ(e.initial.position[1], 1.001);
   EXPECT_NEAR(e.initial.position[2], 2.0 * kPi / 180.0, 1e-16);
   EXPECT_EQ(e.initial.velocity, Vector3(0.1, -0.01, 0.02));
+  const Scenario pushed = Resolve(R"({"initial": {"equilibrium": {"phi1_dot_rad_s": 0.3, "l1_dot_m_s": 1e-4,
+      "phi7_dot_rad_s": -0.01}}})");
+  EXPECT_EQ(pushed.initial.kind, InitialCondition::Kind::kEquilibrium);
+  EXPECT_EQ(pushed.initial.velocity, Vector3(0.3, 1e-4, -0.01));
+  EXPECT_EQ(Resolve("{}").initial.velocity, Vector3::Zero());
 }
 
 TEST(SolverOptions, DefaultsAndEnums) {

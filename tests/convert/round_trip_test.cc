@@ -75,6 +75,9 @@ class RandomScenarios {
       if (Coin()) e.set_l1_offset_m(Uniform(-1e-4, 1e-4));
       if (Coin()) e.set_phi7_offset_deg(Uniform(-1, 1));
       if (Coin()) e.set_start_short_by_delta_l(Coin());
+      if (Coin()) e.set_phi1_dot_rad_s(Uniform(-1, 1));
+      if (Coin()) e.set_l1_dot_m_s(Uniform(-1e-3, 1e-3));
+      if (Coin()) e.set_phi7_dot_rad_s(Uniform(-0.1, 0.1));
     } else if (Coin()) {
       v1::ExplicitState& e = *m.mutable_initial()->mutable_explicit_state();
       if (Coin()) e.set_phi1_deg(Uniform(-60, 60));
@@ -170,7 +173,8 @@ TEST(RoundTrip, EveryFieldIsExplicit) {
   EXPECT_NEAR(model.link2().viscosity_n_s_per_m(), 2 * 0.2 * std::sqrt(3 * 1e8 * 3000.0) / 3, 1e-8);
   ASSERT_TRUE(m.initial().has_equilibrium());
   const v1::Equilibrium& e = m.initial().equilibrium();
-  EXPECT_TRUE(e.has_phi1_deg() && e.has_l1_offset_m() && e.has_phi7_offset_deg() && e.has_start_short_by_delta_l());
+  EXPECT_TRUE(e.has_phi1_deg() && e.has_l1_offset_m() && e.has_phi7_offset_deg() && e.has_start_short_by_delta_l() &&
+              e.has_phi1_dot_rad_s() && e.has_l1_dot_m_s() && e.has_phi7_dot_rad_s());
   EXPECT_EQ(e.phi1_deg(), -30.0);  // printed as typed, not -29.999999999999996
   EXPECT_EQ(e.l1_offset_m(), -1e-4);
   EXPECT_FALSE(e.start_short_by_delta_l());

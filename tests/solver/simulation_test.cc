@@ -172,6 +172,27 @@ TEST(Simulation, ExplicitInitialState) {
   EXPECT_EQ(a->phi1_tau, b->phi1_tau);  // the same run, bit for bit
 }
 
+TEST(Simulation, EquilibriumStartWithAPush) {
+  // The equilibrium fixes the position; a velocity given with it starts the
+  // swing with a push: the same run as the explicit state at that position
+  // and velocity, and (more energy) a wider, faster swing than from rest.
+  const Scenario rest = PaperScenario(Preset::kAsPrinted, 5e8, 0.0, 0.0);
+  Scenario pushed = rest;
+  pushed.initial.velocity = Vector3(0.3, 0.0, 0.0);  // towards the bottom [rad/s]
+  const Result<InitialState> eq = ComputeInitialState(pushed);
+  ASSERT_TRUE(eq.ok());
+  EXPECT_EQ(eq->velocity, pushed.initial.velocity);
+  Scenario explicit_state = pushed;
+  explicit_state.initial.kind = InitialCondition::Kind::kExplicit;
+  explicit_state.initial.position = eq->position;
+  const Result<Summary> a = Simulate(pushed), b = Simulate(explicit_state), r = Simulate(rest);
+  ASSERT_TRUE(a.ok() && b.ok() && r.ok());
+  ASSERT_EQ(a->status, RunStatus::kOk) << a->message;
+  EXPECT_EQ(a->phi1_tau, b->phi1_tau);  // bit for bit
+  EXPECT_GT(a->phi1_tau, r->phi1_tau + 0.1 * kDeg);  // 23.96 vs 23.42 deg
+  EXPECT_GT(a->max_phi1_dot, r->max_phi1_dot);
+}
+
 TEST(Simulation, DeterministicBitForBit) {
   testing::RecordingSink a, b;
   const Scenario s = PaperScenario(Preset::kPaperReproduction, 5e8, -1e-4, 0.5, 0.01);

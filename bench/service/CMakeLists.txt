@@ -3,4 +3,9 @@
 # Run: build/bench/service/service_benchmark
 add_executable(service_benchmark service_benchmark.cc)
 target_link_libraries(service_benchmark PRIVATE swingplate_service)
+# The health check (gRPC's built-in service) is the floor of any call's cost.
+if(TARGET swingplate_health_proto)
+  target_link_libraries(service_benchmark PRIVATE swingplate_health_proto)
+  target_compile_definitions(service_benchmark PRIVATE SWINGPLATE_BENCH_HEALTH=1)
+endif()
 target_compile_options(service_benchmark PRIVATE ${SWINGPLATE_WARNINGS})

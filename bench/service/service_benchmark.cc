@@ -20,6 +20,9 @@
 #include <vector>
 
 #include "convert/scenario_conversion.h"
+#if SWINGPLATE_BENCH_HEALTH
+#include "grpc/health/v1/health.grpc.pb.h"
+#endif
 #include "service/call_log.h"
 #include "service/server.h"
 #include "swingplate/v1/service.grpc.pb.h"
@@ -81,13 +84,13 @@ class Server {
     server_.reset();
     std::filesystem::remove_all(dir_);
   }
-  std::unique_ptr<v1::SimulationService::Stub> Stub() const {
+  std::unique_ptr<v1::SimulationService::Stub> Stub() const { return v1::SimulationService::NewStub(Channel()); }
+  std::shared_ptr<grpc::Channel> Channel() const {
     grpc::ChannelArguments args;
     args.SetMaxReceiveMessageSize(64 << 20);
     // A separate channel per stub: separate connections, as separate clients.
     args.SetInt("bench.channel", next_channel_++);
-    return v1::SimulationService::NewStub(
-        grpc::CreateCustomChannel(target_, grpc::InsecureChannelCredentials(), args));
+    return grpc::CreateCustomChannel(target_, grpc::InsecureChannelCredentials(), args);
   }
 
  private:
@@ -209,6 +212,30 @@ void StreamBreakdown(const Server& server, unsigned threads) {
       threads, none * 1e3, one * 1e3, all * 1e3);
 }
 
+// The floor of any call on this machine: a health check (answered on gRPC's
+// own thread, no worker hand-off, a few bytes each way).
+void HealthCheckFloor(const Server& server, unsigned threads) {
+#if SWINGPLATE_BENCH_HEALTH
+  auto stub = grpc::health::v1::Health::NewStub(server.Channel());
+  constexpr int kCalls = 1000;
+  const double cpu0 = ProcessCpuSeconds();
+  const double wall = Best(1, [&] {
+    for (int i = 0; i < kCalls; ++i) {
+      grpc::ClientContext context;
+      grpc::health::v1::HealthCheckResponse response;
+      if (!stub->Check(&context, grpc::health::v1::HealthCheckRequest(), &response).ok()) {
+        std::fprintf(stderr, "health check failed\n");
+      }
+    }
+  });
+  std::printf("health    workers=%u clients=1 check     %7.1f calls/s  %6.3f ms/call  cpu %6.3f ms/call  (the floor of any call)\n",
+              threads, kCalls / wall, 1e3 * wall / kCalls, 1e3 * (ProcessCpuSeconds() - cpu0) / kCalls);
+#else
+  (void)server;
+  (void)threads;
+#endif
+}
+
 void EvaluateBenchmarks(const Server& server, unsigned threads) {
   // The paper semicycle, and a one-step run whose solve takes microseconds:
   // the latter is the fixed cost of a call (gRPC, hand-off to a worker,
@@ -299,7 +326,10 @@ int main(int argc, char** argv) {
       StreamingBenchmarks(server, threads);
       StreamBreakdown(server, threads);
     }
-    if (only.empty() || only == "evaluate") EvaluateBenchmarks(server, threads);
+    if (only.empty() || only == "evaluate") {
+      HealthCheckFloor(server, threads);
+      EvaluateBenchmarks(server, threads);
+    }
     if (only.empty() || only == "figure4") SweepBenchmarks(server, threads);
   };
   if (argc > 2) {

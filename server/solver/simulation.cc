@@ -48,6 +48,10 @@ Result<InitialState> ComputeInitialState(const Scenario& s) {
 
 namespace {
 
+// |phi1 - phi1(0)| [rad] from which phi1dot = 0 ends the first semicycle
+// (0.0057 deg; the paper's runs that stop early have moved by degrees).
+constexpr double kSwingBegun = 1e-4;
+
 // Collects the per-sample values the summary needs, within the measured
 // interval. The series live in per-thread buffers that keep their capacity
 // from run to run: optimisation loops and sweeps call Simulate thousands of
@@ -325,7 +329,13 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
         if (sink) sink->OnEvent({Event::Kind::kFrictionLocking, t, n, 0, y[0]});
         break;
       }
-      const bool reversal = phi1dot_prev * direction > 0 && y[3] * direction <= 0;
+      // The first reversal counts once the swing has begun. In the first
+      // instants the members' vibration (700-900 rad/s; resolved by small
+      // steps, damped away by the paper's h = 1e-3) can carry phi1dot across
+      // zero around the still tiny rate of the swing: the plate has moved by
+      // ~1e-7 rad and has neither turned nor stopped.
+      const bool swing_begun = reversals > 0 || std::abs(y[0] - phi1_start) >= kSwingBegun;
+      const bool reversal = swing_begun && phi1dot_prev * direction > 0 && y[3] * direction <= 0;
       if (reversal) {
         const QuinticHermite hermite{step, phi1_prev, phi1dot_prev, phi1ddot_prev, y[0], y[3], k1[3]};
         const double theta = y[3] == 0.0 ? 1.0 : hermite.RateRoot();

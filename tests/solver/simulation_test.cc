@@ -193,6 +193,31 @@ TEST(Simulation, EquilibriumStartWithAPush) {
   EXPECT_GT(a->max_phi1_dot, r->max_phi1_dot);
 }
 
+TEST(Simulation, MemberVibrationAtTheStartIsNotTheEndOfTheSwing) {
+  // Dl = -0.1 mm, c = 6.5e8 (Figure 4, curve 2's last point): with steps that
+  // resolve the members' vibration, phi1dot crosses zero within the first
+  // 0.1 ms around the swing's still tiny rate. That is neither the end of
+  // the semicycle nor a stop before the bottom: every step size and DP45
+  // give the paper-step result (Delta phi1 = 50.81 %), converged.
+  const Scenario paper_step = PaperScenario(Preset::kPaperReproduction, 6.5e8, -1e-4, 0.0);
+  const Result<Summary> reference = Simulate(paper_step);
+  ASSERT_TRUE(reference.ok());
+  ASSERT_EQ(reference->status, RunStatus::kOk) << reference->message;
+  for (double h : {1e-4, 1e-5}) {
+    Scenario fine = paper_step;
+    fine.solver.step = h;
+    const Result<Summary> out = Simulate(fine);
+    ASSERT_TRUE(out.ok());
+    ASSERT_EQ(out->status, RunStatus::kOk) << "h = " << h << ": " << out->message;
+    EXPECT_NEAR(out->delta_phi1, reference->delta_phi1, 1e-3) << "h = " << h;
+    EXPECT_GT(out->tau, 1.0) << "h = " << h;
+  }
+  const Result<Summary> adaptive = Simulate(AdaptiveOf(paper_step, 1e-8, 1e-10));
+  ASSERT_TRUE(adaptive.ok());
+  ASSERT_EQ(adaptive->status, RunStatus::kOk) << adaptive->message;
+  EXPECT_NEAR(adaptive->delta_phi1, reference->delta_phi1, 1e-3);
+}
+
 TEST(Simulation, DeterministicBitForBit) {
   testing::RecordingSink a, b;
   const Scenario s = PaperScenario(Preset::kPaperReproduction, 5e8, -1e-4, 0.5, 0.01);

@@ -25,8 +25,8 @@
 #endif
 #include "service/call_log.h"
 #include "service/server.h"
-#include "swingplate/v1/service.grpc.pb.h"
 #include "solver/simulation.h"
+#include "swingplate/v1/service.grpc.pb.h"
 
 namespace sp = swingplate;
 namespace v1 = swingplate::v1;
@@ -84,7 +84,9 @@ class Server {
     server_.reset();
     std::filesystem::remove_all(dir_);
   }
-  std::unique_ptr<v1::SimulationService::Stub> Stub() const { return v1::SimulationService::NewStub(Channel()); }
+  std::unique_ptr<v1::SimulationService::Stub> Stub() const {
+    return v1::SimulationService::NewStub(Channel());
+  }
   std::shared_ptr<grpc::Channel> Channel() const {
     grpc::ChannelArguments args;
     args.SetMaxReceiveMessageSize(64 << 20);
@@ -119,7 +121,10 @@ v1::Scenario LongScenario(double seconds) {
 
 class CountingSink final : public sp::SampleSink {
  public:
-  void OnSample(long, const sp::SampleValues& s) override { sum_ += s[sp::kPhi1]; ++n_; }
+  void OnSample(long, const sp::SampleValues& s) override {
+    sum_ += s[sp::kPhi1];
+    ++n_;
+  }
   long n_ = 0;
   double sum_ = 0;
 };
@@ -181,7 +186,8 @@ void StreamingBenchmarks(const Server& server, unsigned threads) {
                           (void)sp::Simulate(*resolved, &s);
                         }));
         const double cpu0 = ProcessCpuSeconds();
-        stream = std::min(stream, Best(1, [&] { samples = Stream(*stub, c.scenario, batch).second; }));
+        stream =
+            std::min(stream, Best(1, [&] { samples = Stream(*stub, c.scenario, batch).second; }));
         cpu = std::min(cpu, ProcessCpuSeconds() - cpu0);
       }
       std::printf(
@@ -207,7 +213,8 @@ void StreamBreakdown(const Server& server, unsigned threads) {
     all = std::min(all, Stream(*stub, scenario, 1024).first);
   }
   std::printf(
-      "simulate  workers=%u paper semicycle breakdown: no samples %.2f ms, 1 channel %.2f ms, 39 channels "
+      "simulate  workers=%u paper semicycle breakdown: no samples %.2f ms, 1 channel %.2f ms, 39 "
+      "channels "
       "%.2f ms\n",
       threads, none * 1e3, one * 1e3, all * 1e3);
 }
@@ -228,8 +235,10 @@ void HealthCheckFloor(const Server& server, unsigned threads) {
       }
     }
   });
-  std::printf("health    workers=%u clients=1 check     %7.1f calls/s  %6.3f ms/call  cpu %6.3f ms/call  (the floor of any call)\n",
-              threads, kCalls / wall, 1e3 * wall / kCalls, 1e3 * (ProcessCpuSeconds() - cpu0) / kCalls);
+  std::printf(
+      "health    workers=%u clients=1 check     %7.1f calls/s  %6.3f ms/call  cpu %6.3f ms/call  "
+      "(the floor of any call)\n",
+      threads, kCalls / wall, 1e3 * wall / kCalls, 1e3 * (ProcessCpuSeconds() - cpu0) / kCalls);
 #else
   (void)server;
   (void)threads;
@@ -243,36 +252,39 @@ void EvaluateBenchmarks(const Server& server, unsigned threads) {
   v1::Scenario one_step = PaperScenario();
   one_step.mutable_stop()->set_kind(v1::STOP_FINAL_TIME);
   one_step.mutable_stop()->set_final_time_s(1e-3);
-  for (const auto& [what, scenario] : {std::pair<const char*, v1::Scenario>{"semicycle", PaperScenario()},
-                                       {"one step", one_step}}) {
-  const auto [bare, sink] = LibrarySolve(scenario, 20);
-  (void)sink;
-  for (int clients : {1, 2}) {
-    constexpr int kCallsPerClient = 150;
-    std::vector<std::thread> pool;
-    const auto t0 = Clock::now();
-    const double cpu0 = ProcessCpuSeconds();
-    for (int c = 0; c < clients; ++c) {
-      pool.emplace_back([&] {
-        auto stub = server.Stub();
-        v1::EvaluateRequest request;
-        *request.add_scenarios() = scenario;
-        for (int i = 0; i < kCallsPerClient; ++i) {
-          v1::EvaluateResponse response;
-          grpc::ClientContext context;
-          if (!stub->Evaluate(&context, request, &response).ok()) std::fprintf(stderr, "Evaluate failed\n");
-        }
-      });
+  for (const auto& [what, scenario] :
+       {std::pair<const char*, v1::Scenario>{"semicycle", PaperScenario()},
+        {"one step", one_step}}) {
+    const auto [bare, sink] = LibrarySolve(scenario, 20);
+    (void)sink;
+    for (int clients : {1, 2}) {
+      constexpr int kCallsPerClient = 150;
+      std::vector<std::thread> pool;
+      const auto t0 = Clock::now();
+      const double cpu0 = ProcessCpuSeconds();
+      for (int c = 0; c < clients; ++c) {
+        pool.emplace_back([&] {
+          auto stub = server.Stub();
+          v1::EvaluateRequest request;
+          *request.add_scenarios() = scenario;
+          for (int i = 0; i < kCallsPerClient; ++i) {
+            v1::EvaluateResponse response;
+            grpc::ClientContext context;
+            if (!stub->Evaluate(&context, request, &response).ok())
+              std::fprintf(stderr, "Evaluate failed\n");
+          }
+        });
+      }
+      for (auto& t : pool) t.join();
+      const double s = Seconds(t0);
+      const double cpu_per_call = (ProcessCpuSeconds() - cpu0) / (clients * kCallsPerClient);
+      const double rate = clients * kCallsPerClient / s;
+      std::printf(
+          "evaluate  workers=%u clients=%d %-9s %7.1f calls/s  %6.3f ms/call  cpu %6.3f ms/call  "
+          "(in-library solve "
+          "%6.3f ms = %6.1f /s per core)\n",
+          threads, clients, what, rate, 1e3 / rate, cpu_per_call * 1e3, bare * 1e3, 1 / bare);
     }
-    for (auto& t : pool) t.join();
-    const double s = Seconds(t0);
-    const double cpu_per_call = (ProcessCpuSeconds() - cpu0) / (clients * kCallsPerClient);
-    const double rate = clients * kCallsPerClient / s;
-    std::printf(
-        "evaluate  workers=%u clients=%d %-9s %7.1f calls/s  %6.3f ms/call  cpu %6.3f ms/call  (in-library solve "
-        "%6.3f ms = %6.1f /s per core)\n",
-        threads, clients, what, rate, 1e3 / rate, cpu_per_call * 1e3, bare * 1e3, 1 / bare);
-  }
   }
 }
 

@@ -15,8 +15,10 @@
 namespace swingplate {
 namespace {
 
-Scenario BenchScenario(FrictionMethod method, DynamicsFormulation formulation = DynamicsFormulation::kLagrange) {
-  Scenario s = reproduction::PaperScenario(Preset::kPaperReproduction, 5e8, 1e-4, 0.0, 0.1, 0.025, 0.0);
+Scenario BenchScenario(FrictionMethod method,
+                       DynamicsFormulation formulation = DynamicsFormulation::kLagrange) {
+  Scenario s =
+      reproduction::PaperScenario(Preset::kPaperReproduction, 5e8, 1e-4, 0.0, 0.1, 0.025, 0.0);
   s.solver.friction_method = method;
   s.solver.friction_tolerance = 1e-9;
   s.solver.formulation = formulation;
@@ -37,11 +39,13 @@ void Semicycle(benchmark::State& state, FrictionMethod method, DynamicsFormulati
   state.counters["evaluations"] = evaluations;
   state.counters["iterations_per_evaluation"] = iterations / evaluations;
 }
-BENCHMARK_CAPTURE(Semicycle, fixed_point, FrictionMethod::kFixedPoint, DynamicsFormulation::kLagrange)
+BENCHMARK_CAPTURE(Semicycle, fixed_point, FrictionMethod::kFixedPoint,
+                  DynamicsFormulation::kLagrange)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Semicycle, newton, FrictionMethod::kNewton, DynamicsFormulation::kLagrange)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Semicycle, fixed_point_newton_euler, FrictionMethod::kFixedPoint, DynamicsFormulation::kNewtonEuler)
+BENCHMARK_CAPTURE(Semicycle, fixed_point_newton_euler, FrictionMethod::kFixedPoint,
+                  DynamicsFormulation::kNewtonEuler)
     ->Unit(benchmark::kMillisecond);
 
 // Where the time of one evaluation goes, at a state in mid-swing.
@@ -87,8 +91,10 @@ void Loads(benchmark::State& state, DynamicsFormulation f) {
     benchmark::DoNotOptimize(loads);
   }
 }
-BENCHMARK_CAPTURE(Loads, lagrange, DynamicsFormulation::kLagrange)->Name("Evaluation/affine_loads_lagrange");
-BENCHMARK_CAPTURE(Loads, newton_euler, DynamicsFormulation::kNewtonEuler)->Name("Evaluation/affine_loads_newton_euler");
+BENCHMARK_CAPTURE(Loads, lagrange, DynamicsFormulation::kLagrange)
+    ->Name("Evaluation/affine_loads_lagrange");
+BENCHMARK_CAPTURE(Loads, newton_euler, DynamicsFormulation::kNewtonEuler)
+    ->Name("Evaluation/affine_loads_newton_euler");
 
 void FrictionSolve(benchmark::State& state, FrictionMethod method, bool warm) {
   const MidSwing m;
@@ -109,9 +115,12 @@ void FrictionSolve(benchmark::State& state, FrictionMethod method, bool warm) {
   }
   state.counters["iterations"] = solution.iterations;
 }
-BENCHMARK_CAPTURE(FrictionSolve, fixed_point_cold, FrictionMethod::kFixedPoint, false)->Name("Evaluation/friction_fixed_point_cold");
-BENCHMARK_CAPTURE(FrictionSolve, fixed_point_warm, FrictionMethod::kFixedPoint, true)->Name("Evaluation/friction_fixed_point_warm");
-BENCHMARK_CAPTURE(FrictionSolve, newton_warm, FrictionMethod::kNewton, true)->Name("Evaluation/friction_newton_warm");
+BENCHMARK_CAPTURE(FrictionSolve, fixed_point_cold, FrictionMethod::kFixedPoint, false)
+    ->Name("Evaluation/friction_fixed_point_cold");
+BENCHMARK_CAPTURE(FrictionSolve, fixed_point_warm, FrictionMethod::kFixedPoint, true)
+    ->Name("Evaluation/friction_fixed_point_warm");
+BENCHMARK_CAPTURE(FrictionSolve, newton_warm, FrictionMethod::kNewton, true)
+    ->Name("Evaluation/friction_newton_warm");
 
 void FullEvaluation(benchmark::State& state) {
   const MidSwing m;

@@ -55,7 +55,8 @@ std::string ServiceConfigJson(const ConnectionOptions& options) {
 CliResult<std::shared_ptr<grpc::Channel>> CreateChannel(const ConnectionOptions& options) {
   if (options.target.empty()) return UsageError("--target must not be empty");
   if (options.load_balancing != "round_robin" && options.load_balancing != "pick_first") {
-    return UsageError("--lb must be round_robin or pick_first, not '" + options.load_balancing + "'");
+    return UsageError("--lb must be round_robin or pick_first, not '" + options.load_balancing +
+                      "'");
   }
   grpc::ChannelArguments args;
   args.SetServiceConfigJSON(ServiceConfigJson(options));
@@ -92,11 +93,13 @@ CliResult<std::shared_ptr<grpc::Channel>> CreateChannel(const ConnectionOptions&
 }
 
 bool WaitForServer(grpc::Channel& channel, double seconds) {
-  return channel.WaitForConnected(std::chrono::system_clock::now() +
-                                  std::chrono::milliseconds(static_cast<long long>(std::max(seconds, 0.0) * 1e3)));
+  return channel.WaitForConnected(
+      std::chrono::system_clock::now() +
+      std::chrono::milliseconds(static_cast<long long>(std::max(seconds, 0.0) * 1e3)));
 }
 
-void ApplyDeadline(grpc::ClientContext* context, const ConnectionOptions& options, double default_s) {
+void ApplyDeadline(grpc::ClientContext* context, const ConnectionOptions& options,
+                   double default_s) {
   const double seconds = options.timeout_s > 0 ? options.timeout_s : default_s;
   if (seconds <= 0) return;
   context->set_deadline(std::chrono::system_clock::now() +

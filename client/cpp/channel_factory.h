@@ -48,6 +48,7 @@ bool WaitForServer(grpc::Channel& channel, double seconds);
 
 // Applies the deadline for one call: `options.timeout_s` if set, else
 // `default_s` (0 = no deadline).
-void ApplyDeadline(grpc::ClientContext* context, const ConnectionOptions& options, double default_s);
+void ApplyDeadline(grpc::ClientContext* context, const ConnectionOptions& options,
+                   double default_s);
 
 }  // namespace swingplate::cli

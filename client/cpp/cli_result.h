@@ -17,14 +17,14 @@ namespace swingplate::cli {
 // connection problem from a rejected request (documented in `swingplate --help`).
 enum class ExitCode : int {
   kOk = 0,
-  kFailure = 1,        // health: NOT_SERVING; a job that failed; other failures
-  kUsage = 2,          // invalid command-line flags
-  kInput = 3,          // an unreadable or invalid local input file
-  kUnreachable = 4,    // no connection to the server (UNAVAILABLE)
-  kDeadline = 5,       // no answer within the deadline (DEADLINE_EXCEEDED)
-  kRejected = 6,       // the server rejected the request (INVALID_ARGUMENT, NOT_FOUND, ...)
-  kLimit = 7,          // a server limit was exceeded (RESOURCE_EXHAUSTED)
-  kServerError = 8,    // any other server-side error (INTERNAL, UNKNOWN, CANCELLED, ...)
+  kFailure = 1,      // health: NOT_SERVING; a job that failed; other failures
+  kUsage = 2,        // invalid command-line flags
+  kInput = 3,        // an unreadable or invalid local input file
+  kUnreachable = 4,  // no connection to the server (UNAVAILABLE)
+  kDeadline = 5,     // no answer within the deadline (DEADLINE_EXCEEDED)
+  kRejected = 6,     // the server rejected the request (INVALID_ARGUMENT, NOT_FOUND, ...)
+  kLimit = 7,        // a server limit was exceeded (RESOURCE_EXHAUSTED)
+  kServerError = 8,  // any other server-side error (INTERNAL, UNKNOWN, CANCELLED, ...)
 };
 
 struct CliError {
@@ -50,7 +50,7 @@ inline CliError UsageError(std::string message) { return {ExitCode::kUsage, std:
 template <typename T>
 class CliResult {
  public:
-  CliResult(T value) : value_(std::move(value)) {}  // NOLINT: implicit by design
+  CliResult(T value) : value_(std::move(value)) {}         // NOLINT: implicit by design
   CliResult(CliError error) : value_(std::move(error)) {}  // NOLINT
 
   bool ok() const { return std::holds_alternative<T>(value_); }

@@ -19,7 +19,8 @@ CliStatus HealthCommand(const ConnectionOptions& connection, const HealthOptions
   if (auto status = stub->Check(&context, request, &response); !status.ok()) {
     return RpcError(status, "health check", connection.target);
   }
-  const std::string name = grpc::health::v1::HealthCheckResponse::ServingStatus_Name(response.status());
+  const std::string name =
+      grpc::health::v1::HealthCheckResponse::ServingStatus_Name(response.status());
   if (!options.quiet) std::cout << name << "\n";
   if (response.status() != grpc::health::v1::HealthCheckResponse::SERVING) {
     return CliError{ExitCode::kFailure, "the server at '" + connection.target + "' is " + name};

@@ -9,7 +9,8 @@
 
 namespace swingplate::cli {
 
-CliResult<std::vector<std::vector<double>>> DecodeBatch(const v1::SampleBatch& batch, int channels) {
+CliResult<std::vector<std::vector<double>>> DecodeBatch(const v1::SampleBatch& batch,
+                                                        int channels) {
   const uint64_t count = batch.count();
   if (batch.data().size() != 8 * count * static_cast<uint64_t>(channels)) {
     return CliError{ExitCode::kServerError,

@@ -24,29 +24,33 @@ CliStatus InfoCommand(const ConnectionOptions& connection, bool json) {
     std::cout << ToJson(info, true) << "\n";
     return Success();
   }
-  std::printf("swingplate server %s at %s\n\npresets\n", info.version().c_str(), connection.target.c_str());
-  for (const auto& p : info.presets()) std::printf("  %-20s %s\n", p.name().c_str(), p.description().c_str());
-  std::printf("\nparameters (defaults under as_printed)\n  %-40s %-10s %14s  %-28s %s\n", "field", "unit",
-              "default", "range", "description");
+  std::printf("swingplate server %s at %s\n\npresets\n", info.version().c_str(),
+              connection.target.c_str());
+  for (const auto& p : info.presets())
+    std::printf("  %-20s %s\n", p.name().c_str(), p.description().c_str());
+  std::printf("\nparameters (defaults under as_printed)\n  %-40s %-10s %14s  %-28s %s\n", "field",
+              "unit", "default", "range", "description");
   for (const auto& p : info.parameters()) {
-    const std::string range = std::string(p.min_exclusive() ? "(" : "[") + FormatDouble(p.min()) + ", " +
-                              FormatDouble(p.max()) + "]";
-    std::printf("  %-40s %-10s %14.6g  %-28s %s\n", p.field().c_str(), p.unit().c_str(), p.default_value(),
-                range.c_str(), p.description().c_str());
+    const std::string range = std::string(p.min_exclusive() ? "(" : "[") + FormatDouble(p.min()) +
+                              ", " + FormatDouble(p.max()) + "]";
+    std::printf("  %-40s %-10s %14.6g  %-28s %s\n", p.field().c_str(), p.unit().c_str(),
+                p.default_value(), range.c_str(), p.description().c_str());
   }
   std::printf("\naliases\n");
-  for (const auto& a : info.aliases()) std::printf("  %-12s %s\n", a.alias().c_str(), a.field().c_str());
+  for (const auto& a : info.aliases())
+    std::printf("  %-12s %s\n", a.alias().c_str(), a.field().c_str());
   std::printf("\nchannels\n");
   for (const auto& c : info.channels()) {
     std::printf("  %-20s %-8s %s\n", c.name().c_str(), c.unit().c_str(), c.description().c_str());
   }
   const auto& l = info.limits();
-  std::printf("\nlimits\n  max_samples_per_call        %llu\n  max_simulated_time_s        %g\n"
-              "  max_sweep_points            %llu\n  max_concurrent_jobs         %u\n"
-              "  max_message_bytes           %llu\n  max_scenarios_per_evaluate  %u\n",
-              static_cast<unsigned long long>(l.max_samples_per_call()), l.max_simulated_time_s(),
-              static_cast<unsigned long long>(l.max_sweep_points()), l.max_concurrent_jobs(),
-              static_cast<unsigned long long>(l.max_message_bytes()), l.max_scenarios_per_evaluate());
+  std::printf(
+      "\nlimits\n  max_samples_per_call        %llu\n  max_simulated_time_s        %g\n"
+      "  max_sweep_points            %llu\n  max_concurrent_jobs         %u\n"
+      "  max_message_bytes           %llu\n  max_scenarios_per_evaluate  %u\n",
+      static_cast<unsigned long long>(l.max_samples_per_call()), l.max_simulated_time_s(),
+      static_cast<unsigned long long>(l.max_sweep_points()), l.max_concurrent_jobs(),
+      static_cast<unsigned long long>(l.max_message_bytes()), l.max_scenarios_per_evaluate());
   return Success();
 }
 

@@ -46,8 +46,8 @@ void PrintJob(std::ostream& out, const v1::Job& job) {
   const auto& p = job.progress();
   out << "job " << job.job_id();
   if (!job.label().empty()) out << " (" << job.label() << ")";
-  out << "\n  state     " << JobStateName(job.state()) << "\n  progress  " << p.done() << "/" << p.total()
-      << " points";
+  out << "\n  state     " << JobStateName(job.state()) << "\n  progress  " << p.done() << "/"
+      << p.total() << " points";
   if (p.elapsed_s() > 0) out << ", " << ProgressBar::FormatDuration(p.elapsed_s()) << " elapsed";
   if (!Terminal(job.state()) && p.estimated_remaining_s() > 0) {
     out << ", about " << ProgressBar::FormatDuration(p.estimated_remaining_s()) << " left";
@@ -132,8 +132,10 @@ CliResult<JobClient> Connect(const ConnectionOptions& connection) {
 // One unary JobService call with the default deadline; errors name `method`.
 template <typename Request, typename Response>
 CliStatus Call(v1::JobService::Stub& stub,
-               grpc::Status (v1::JobService::Stub::*rpc)(grpc::ClientContext*, const Request&, Response*),
-               const char* method, const ConnectionOptions& connection, const Request& request, Response* response) {
+               grpc::Status (v1::JobService::Stub::*rpc)(grpc::ClientContext*, const Request&,
+                                                         Response*),
+               const char* method, const ConnectionOptions& connection, const Request& request,
+               Response* response) {
   grpc::ClientContext context;
   ApplyDeadline(&context, connection, kDefaultUnaryDeadlineS);
   if (grpc::Status status = (stub.*rpc)(&context, request, response); !status.ok()) {
@@ -145,20 +147,23 @@ CliStatus Call(v1::JobService::Stub& stub,
 // Connects, sends the request naming `job_id` and hands the Job to `print`.
 template <typename Request>
 CliStatus OnJob(const ConnectionOptions& connection,
-                grpc::Status (v1::JobService::Stub::*rpc)(grpc::ClientContext*, const Request&, v1::Job*),
-                const char* method, const std::string& job_id, const std::function<void(const v1::Job&)>& print) {
+                grpc::Status (v1::JobService::Stub::*rpc)(grpc::ClientContext*, const Request&,
+                                                          v1::Job*),
+                const char* method, const std::string& job_id,
+                const std::function<void(const v1::Job&)>& print) {
   auto jobs = Connect(connection);
   if (!jobs.ok()) return jobs.error();
   Request request;
   request.set_job_id(job_id);
   v1::Job job;
-  if (auto done = Call(*jobs->stub, rpc, method, connection, request, &job); !done.ok()) return done.error();
+  if (auto done = Call(*jobs->stub, rpc, method, connection, request, &job); !done.ok())
+    return done.error();
   print(job);
   return Success();
 }
 
-CliStatus Watch(grpc::Channel& channel, v1::JobService::Stub& stub, const ConnectionOptions& connection,
-                const JobWatchOptions& options) {
+CliStatus Watch(grpc::Channel& channel, v1::JobService::Stub& stub,
+                const ConnectionOptions& connection, const JobWatchOptions& options) {
   JobOutput output;
   if (auto opened = output.Open(options.output); !opened.ok()) return opened.error();
   ProgressBar progress(std::cerr, IsTerminal(std::cerr), "job");
@@ -195,8 +200,10 @@ CliStatus Watch(grpc::Channel& channel, v1::JobService::Stub& stub, const Connec
                   << "); reconnecting, resuming at result " << from << "\n";
       }
       const double left =
-          options.reconnect_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - last_contact).count();
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));  // a draining server answers UNAVAILABLE at once
+          options.reconnect_s -
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - last_contact).count();
+      std::this_thread::sleep_for(
+          std::chrono::milliseconds(100));  // a draining server answers UNAVAILABLE at once
       if (left > 0 && WaitForServer(channel, left)) continue;
     }
     progress.Finish();
@@ -209,13 +216,14 @@ CliStatus Watch(grpc::Channel& channel, v1::JobService::Stub& stub, const Connec
     // The stream ends when the job ends; ask for the final state if the last update predates it.
     v1::GetJobRequest request;
     request.set_job_id(options.job_id);
-    if (auto got = Call(stub, &v1::JobService::Stub::GetJob, "GetJob", connection, request, &job); !got.ok()) {
+    if (auto got = Call(stub, &v1::JobService::Stub::GetJob, "GetJob", connection, request, &job);
+        !got.ok()) {
       return got.error();
     }
   }
   if (!options.output.quiet) {
-    std::cerr << "job " << job.job_id() << " " << JobStateName(job.state()) << ", " << job.progress().done()
-              << "/" << job.progress().total() << " points\n";
+    std::cerr << "job " << job.job_id() << " " << JobStateName(job.state()) << ", "
+              << job.progress().done() << "/" << job.progress().total() << " points\n";
   }
   return JobOutcome(job);
 }
@@ -244,7 +252,8 @@ CliStatus JobSubmitCommand(const ConnectionOptions& connection, const JobSubmitO
   auto jobs = Connect(connection);
   if (!jobs.ok()) return jobs.error();
   v1::Job job;
-  if (auto sent = Call(*jobs->stub, &v1::JobService::Stub::SubmitJob, "SubmitJob", connection, request, &job);
+  if (auto sent = Call(*jobs->stub, &v1::JobService::Stub::SubmitJob, "SubmitJob", connection,
+                       request, &job);
       !sent.ok()) {
     return sent.error();
   }
@@ -262,14 +271,16 @@ CliStatus JobSubmitCommand(const ConnectionOptions& connection, const JobSubmitO
   return Watch(*jobs->channel, *jobs->stub, connection, watch);
 }
 
-CliStatus JobStatusCommand(const ConnectionOptions& connection, const std::string& job_id, bool json) {
-  return OnJob(connection, &v1::JobService::Stub::GetJob, "GetJob", job_id, [json](const v1::Job& job) {
-    if (json) {
-      std::cout << ToJson(job, true) << "\n";
-    } else {
-      PrintJob(std::cout, job);
-    }
-  });
+CliStatus JobStatusCommand(const ConnectionOptions& connection, const std::string& job_id,
+                           bool json) {
+  return OnJob(connection, &v1::JobService::Stub::GetJob, "GetJob", job_id,
+               [json](const v1::Job& job) {
+                 if (json) {
+                   std::cout << ToJson(job, true) << "\n";
+                 } else {
+                   PrintJob(std::cout, job);
+                 }
+               });
 }
 
 CliStatus JobWatchCommand(const ConnectionOptions& connection, const JobWatchOptions& options) {
@@ -278,17 +289,22 @@ CliStatus JobWatchCommand(const ConnectionOptions& connection, const JobWatchOpt
   return Watch(*jobs->channel, *jobs->stub, connection, options);
 }
 
-CliStatus JobCancelCommand(const ConnectionOptions& connection, const std::string& job_id, bool json) {
-  return OnJob(connection, &v1::JobService::Stub::CancelJob, "CancelJob", job_id, [json](const v1::Job& job) {
-    std::cout << (json ? ToJson(job, true) : "job " + job.job_id() + " " + JobStateName(job.state())) << "\n";
-  });
+CliStatus JobCancelCommand(const ConnectionOptions& connection, const std::string& job_id,
+                           bool json) {
+  return OnJob(connection, &v1::JobService::Stub::CancelJob, "CancelJob", job_id,
+               [json](const v1::Job& job) {
+                 std::cout << (json ? ToJson(job, true)
+                                    : "job " + job.job_id() + " " + JobStateName(job.state()))
+                           << "\n";
+               });
 }
 
 CliStatus JobListCommand(const ConnectionOptions& connection, const JobListOptions& options) {
   v1::ListJobsRequest request;
   if (!options.state.empty()) {
     std::string name = "JOB_STATE_" + options.state;
-    std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return std::toupper(c); });
+    std::transform(name.begin(), name.end(), name.begin(),
+                   [](unsigned char c) { return std::toupper(c); });
     v1::JobState state;
     if (!v1::JobState_Parse(name, &state) || state == v1::JOB_STATE_UNSPECIFIED) {
       return UsageError("--state must be queued, running, succeeded, failed or cancelled, not '" +
@@ -300,11 +316,13 @@ CliStatus JobListCommand(const ConnectionOptions& connection, const JobListOptio
   auto jobs = Connect(connection);
   if (!jobs.ok()) return jobs.error();
   if (!options.json) {
-    std::printf("%-36s %-10s %15s  %-19s  %s\n", "job", "state", "points", "created (UTC)", "label");
+    std::printf("%-36s %-10s %15s  %-19s  %s\n", "job", "state", "points", "created (UTC)",
+                "label");
   }
   do {
     v1::ListJobsResponse response;
-    if (auto listed = Call(*jobs->stub, &v1::JobService::Stub::ListJobs, "ListJobs", connection, request, &response);
+    if (auto listed = Call(*jobs->stub, &v1::JobService::Stub::ListJobs, "ListJobs", connection,
+                           request, &response);
         !listed.ok()) {
       return listed.error();
     }
@@ -314,8 +332,9 @@ CliStatus JobListCommand(const ConnectionOptions& connection, const JobListOptio
       } else {
         const std::string points =
             std::to_string(job.progress().done()) + "/" + std::to_string(job.progress().total());
-        std::printf("%-36s %-10s %15s  %-19s  %s\n", job.job_id().c_str(), JobStateName(job.state()).c_str(),
-                    points.c_str(), UtcTime(job.created_unix_s()).c_str(), job.label().c_str());
+        std::printf("%-36s %-10s %15s  %-19s  %s\n", job.job_id().c_str(),
+                    JobStateName(job.state()).c_str(), points.c_str(),
+                    UtcTime(job.created_unix_s()).c_str(), job.label().c_str());
       }
     }
     request.set_page_token(response.next_page_token());
@@ -336,7 +355,8 @@ CliStatus JobResultsCommand(const ConnectionOptions& connection, const JobResult
   v1::Job job;
   while (true) {
     v1::GetJobResultsResponse response;
-    if (auto got = Call(*jobs->stub, &v1::JobService::Stub::GetJobResults, "GetJobResults", connection, request, &response);
+    if (auto got = Call(*jobs->stub, &v1::JobService::Stub::GetJobResults, "GetJobResults",
+                        connection, request, &response);
         !got.ok()) {
       (void)output.Close();
       return got.error();
@@ -349,8 +369,8 @@ CliStatus JobResultsCommand(const ConnectionOptions& connection, const JobResult
   }
   if (auto closed = output.Close(); !closed.ok()) return closed.error();
   if (!options.output.quiet) {
-    std::cerr << count << " results of job " << job.job_id() << " (" << JobStateName(job.state()) << ", "
-              << job.progress().done() << "/" << job.progress().total() << " points)\n";
+    std::cerr << count << " results of job " << job.job_id() << " (" << JobStateName(job.state())
+              << ", " << job.progress().done() << "/" << job.progress().total() << " points)\n";
   }
   return Success();
 }

@@ -57,9 +57,11 @@ struct JobResultsOptions {
 };
 
 CliStatus JobSubmitCommand(const ConnectionOptions& connection, const JobSubmitOptions& options);
-CliStatus JobStatusCommand(const ConnectionOptions& connection, const std::string& job_id, bool json);
+CliStatus JobStatusCommand(const ConnectionOptions& connection, const std::string& job_id,
+                           bool json);
 CliStatus JobWatchCommand(const ConnectionOptions& connection, const JobWatchOptions& options);
-CliStatus JobCancelCommand(const ConnectionOptions& connection, const std::string& job_id, bool json);
+CliStatus JobCancelCommand(const ConnectionOptions& connection, const std::string& job_id,
+                           bool json);
 CliStatus JobListCommand(const ConnectionOptions& connection, const JobListOptions& options);
 CliStatus JobResultsCommand(const ConnectionOptions& connection, const JobResultsOptions& options);
 

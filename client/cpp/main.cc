@@ -2,7 +2,6 @@
 // over gRPC). This file only declares the flags (CLI11) and dispatches to the
 // commands; everything else lives in the swingplate_cli library.
 #include <CLI/CLI.hpp>
-
 #include <cstdlib>
 #include <functional>
 #include <iostream>
@@ -27,24 +26,29 @@ Exit codes: 0 ok; 1 failure (health: not serving; job failed or cancelled); 2 in
 6 request rejected (invalid argument, unknown job, ...); 7 server limit exceeded; 8 other server error.)";
 
 void AddConnectionFlags(CLI::App& app, cli::ConnectionOptions& c) {
-  app.add_option("--target,-t", c.target,
-                 "server address: host:port, ipv4:IP:PORT,IP:PORT,... (several servers), dns:///name:port")
+  app.add_option(
+         "--target,-t", c.target,
+         "server address: host:port, ipv4:IP:PORT,IP:PORT,... (several servers), dns:///name:port")
       ->envname("SWINGPLATE_TARGET")
       ->capture_default_str();
   app.add_option("--timeout", c.timeout_s,
                  "deadline per call in seconds (default: 60 for single calls, none for streams)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--lb", c.load_balancing, "load balancing over the target's addresses: round_robin or pick_first")
+  app.add_option("--lb", c.load_balancing,
+                 "load balancing over the target's addresses: round_robin or pick_first")
       ->check(CLI::IsMember({"round_robin", "pick_first"}))
       ->capture_default_str();
-  app.add_option("--attempts", c.max_attempts, "attempts per call (and per sweep chunk) on UNAVAILABLE, 1..5")
+  app.add_option("--attempts", c.max_attempts,
+                 "attempts per call (and per sweep chunk) on UNAVAILABLE, 1..5")
       ->check(CLI::Range(1, 5))
       ->capture_default_str();
   app.add_flag("--tls", c.tls, "connect with TLS (system root certificates unless --ca-cert)");
-  app.add_option("--ca-cert", c.ca_cert_file, "PEM file with the root certificates to trust (implies --tls)");
+  app.add_option("--ca-cert", c.ca_cert_file,
+                 "PEM file with the root certificates to trust (implies --tls)");
   app.add_option("--cert", c.cert_file, "PEM client certificate for mutual TLS (with --key)");
   app.add_option("--key", c.key_file, "PEM client private key for mutual TLS (with --cert)");
-  app.add_option("--tls-server-name", c.tls_server_name, "the name in the server's certificate, if not the target's host");
+  app.add_option("--tls-server-name", c.tls_server_name,
+                 "the name in the server's certificate, if not the target's host");
 }
 
 void AddScenarioFlags(CLI::App& app, cli::ScenarioFlags& s, bool file_positional) {
@@ -54,17 +58,20 @@ void AddScenarioFlags(CLI::App& app, cli::ScenarioFlags& s, bool file_positional
   }
   app.add_option("--scenario", s.file, "scenario JSON file")->check(CLI::ExistingFile);
   app.add_option_function<std::string>(
-      "--preset", [&s](const std::string& v) { s.preset = v; }, "as_printed (default) or paper_reproduction");
+      "--preset", [&s](const std::string& v) { s.preset = v; },
+      "as_printed (default) or paper_reproduction");
   const auto& aliases = cli::ScenarioAliases();
   for (size_t i = 0; i < aliases.size(); ++i) {
     app.add_option_function<double>(
         std::string("--") + aliases[i].alias, [&s, i](double v) { s.alias_values[i] = v; },
         std::string(aliases[i].help) + " (" + aliases[i].path + ")");
   }
-  app.add_option("--set", s.sets,
-                 "set any scenario field: path=value, e.g. solver.integrator=INTEGRATOR_DORMAND_PRINCE_45, "
-                 "model.link2.stiffness_n_per_m=4e8 (repeatable, applied last)")
-      ->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_option(
+         "--set", s.sets,
+         "set any scenario field: path=value, e.g. solver.integrator=INTEGRATOR_DORMAND_PRINCE_45, "
+         "model.link2.stiffness_n_per_m=4e8 (repeatable, applied last)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   app.add_option_function<std::string>(
       "--label", [&s](const std::string& v) { s.label = v; }, "free text echoed in the results");
 }
@@ -73,11 +80,15 @@ void AddSweepFlags(CLI::App& app, cli::SweepFlags& s) {
   AddScenarioFlags(app, s.base, false);
   app.add_option("--sweep", s.sweep_file, "sweep JSON file (proto JSON of swingplate.v1.SweepSpec)")
       ->check(CLI::ExistingFile);
-  app.add_option("--axis", s.axes,
-                 "an axis: field=start:stop:count (linear), field=log:start:stop:count, or field=v1,v2,... "
-                 "(field: a path or alias such as stiffness, damping, dl, db, r, m0, phi1)")
-      ->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  app.add_option("--log-axis", s.log_axes, "a geometrically spaced axis: field=start:stop:count")->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_option(
+         "--axis", s.axes,
+         "an axis: field=start:stop:count (linear), field=log:start:stop:count, or field=v1,v2,... "
+         "(field: a path or alias such as stiffness, damping, dl, db, r, m0, phi1)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_option("--log-axis", s.log_axes, "a geometrically spaced axis: field=start:stop:count")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   app.add_flag("--zip", s.zip, "pair the axes' i-th values instead of every combination");
 }
 
@@ -110,18 +121,27 @@ int main(int argc, char** argv) {
 
   // run
   cli::RunOptions run;
-  auto* run_cmd = app.add_subcommand("run", "simulate one scenario; print its summary, optionally save its history");
+  auto* run_cmd = app.add_subcommand(
+      "run", "simulate one scenario; print its summary, optionally save its history");
   AddScenarioFlags(*run_cmd, run.scenario, true);
   run_cmd->add_flag("--json", run.json, "print the summary as JSON");
-  run_cmd->add_flag("--dry-run", run.dry_run, "print the scenario that would be sent, as JSON, and stop");
+  run_cmd->add_flag("--dry-run", run.dry_run,
+                    "print the scenario that would be sent, as JSON, and stop");
   run_cmd->add_option("--history", run.history_file, "write the time history to this CSV file");
-  run_cmd->add_option("--channels", run.channels, "history channels (default: all; see `swingplate info`)")
+  run_cmd
+      ->add_option("--channels", run.channels,
+                   "history channels (default: all; see `swingplate info`)")
       ->delimiter(',');
   run_cmd->add_option("--decimation", run.decimation, "keep every k-th step");
-  run_cmd->add_option("--max-samples", run.max_samples, "at most this many history samples (raises decimation)");
-  run_cmd->add_option("--batch-size", run.batch_size, "samples per streamed message (server default: 80 KiB of data, 262 samples with all channels)");
+  run_cmd->add_option("--max-samples", run.max_samples,
+                      "at most this many history samples (raises decimation)");
+  run_cmd->add_option("--batch-size", run.batch_size,
+                      "samples per streamed message (server default: 80 KiB of data, 262 samples "
+                      "with all channels)");
   run_cmd->add_flag("--events", run.events, "list semicycle ends, friction sign changes, locking");
-  run_cmd->add_option("--reconnect", run.reconnect_s, "after a dropped stream, wait this many seconds for a server")
+  run_cmd
+      ->add_option("--reconnect", run.reconnect_s,
+                   "after a dropped stream, wait this many seconds for a server")
       ->capture_default_str();
   run_cmd->callback([&] { action = [&] { return cli::RunScenarioCommand(connection, run); }; });
 
@@ -132,19 +152,26 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--format,-f", sweep.format, "csv, jsonl or table")
       ->check(CLI::IsMember({"csv", "jsonl", "table"}))
       ->capture_default_str();
-  sweep_cmd->add_option("--output,-o", sweep.output, "write the rows to this file (default: stdout)");
-  sweep_cmd->add_option("--chunk", sweep.run.chunk_points, "points per call (default: spread over --parallel calls)");
-  sweep_cmd->add_option("--parallel", sweep.run.parallel_calls, "calls in flight (spread over the target's servers)")
+  sweep_cmd->add_option("--output,-o", sweep.output,
+                        "write the rows to this file (default: stdout)");
+  sweep_cmd->add_option("--chunk", sweep.run.chunk_points,
+                        "points per call (default: spread over --parallel calls)");
+  sweep_cmd
+      ->add_option("--parallel", sweep.run.parallel_calls,
+                   "calls in flight (spread over the target's servers)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   std::vector<std::string> sweep_history_channels;
-  sweep_cmd->add_option("--history-channels", sweep_history_channels, "channels of the per-point history (jsonl)")
+  sweep_cmd
+      ->add_option("--history-channels", sweep_history_channels,
+                   "channels of the per-point history (jsonl)")
       ->delimiter(',');
   sweep_cmd->add_option_function<uint64_t>(
       "--history-max-samples", [&](uint64_t v) { sweep.run.history.set_max_samples(v); },
       "attach a decimated history of at most this many samples to each point (jsonl)");
   sweep_cmd->add_flag("--quiet,-q", sweep.quiet, "no progress on stderr");
-  sweep_cmd->add_flag("--dry-run", sweep.dry_run, "print the sweep spec that would be sent and stop");
+  sweep_cmd->add_flag("--dry-run", sweep.dry_run,
+                      "print the sweep spec that would be sent and stop");
   sweep_cmd->callback([&] {
     action = [&] {
       sweep.run.max_attempts = connection.max_attempts;
@@ -157,12 +184,16 @@ int main(int argc, char** argv) {
   auto* jobs_cmd = app.add_subcommand("jobs", "persistent jobs that outlive the connection");
   jobs_cmd->require_subcommand(1);
   cli::JobSubmitOptions submit;
-  auto* submit_cmd = jobs_cmd->add_subcommand("submit", "submit a sweep (with --axis/--sweep) or one scenario as a job; prints its id");
+  auto* submit_cmd = jobs_cmd->add_subcommand(
+      "submit", "submit a sweep (with --axis/--sweep) or one scenario as a job; prints its id");
   AddSweepFlags(*submit_cmd, submit.sweep);
   submit_cmd->add_option("--request-id", submit.request_id, "idempotency key (default: random)");
   submit_cmd->add_option("--job-label", submit.label, "the job's label");
-  submit_cmd->add_option("--history-channels", submit.history_channels, "per-point history channels")->delimiter(',');
-  submit_cmd->add_option("--history-max-samples", submit.history_max_samples, "per-point history samples");
+  submit_cmd
+      ->add_option("--history-channels", submit.history_channels, "per-point history channels")
+      ->delimiter(',');
+  submit_cmd->add_option("--history-max-samples", submit.history_max_samples,
+                         "per-point history samples");
   submit_cmd->add_flag("--json", submit.json, "print the job as JSON instead of its id");
   submit_cmd->add_flag("--watch,-w", submit.watch, "then follow it like `jobs watch`");
   AddOutputFlags(*submit_cmd, submit.watch_output, "none");
@@ -180,21 +211,26 @@ int main(int argc, char** argv) {
     sub->add_option("job", job_id, "job id")->required();
     sub->add_flag("--json", job_json, "print the job as JSON");
     const JobCommand run_it = command;
-    sub->callback([&, run_it] { action = [&, run_it] { return run_it(connection, job_id, job_json); }; });
+    sub->callback(
+        [&, run_it] { action = [&, run_it] { return run_it(connection, job_id, job_json); }; });
   }
 
   cli::JobWatchOptions watch;
-  auto* watch_cmd = jobs_cmd->add_subcommand("watch", "follow a job's progress and results until it ends (reconnects)");
+  auto* watch_cmd = jobs_cmd->add_subcommand(
+      "watch", "follow a job's progress and results until it ends (reconnects)");
   watch_cmd->add_option("job", watch.job_id, "job id")->required();
   watch_cmd->add_option("--from-index", watch.from_index, "skip the first N results (by arrival)");
-  watch_cmd->add_option("--reconnect", watch.reconnect_s, "give up after this many seconds without a connection")
+  watch_cmd
+      ->add_option("--reconnect", watch.reconnect_s,
+                   "give up after this many seconds without a connection")
       ->capture_default_str();
   AddOutputFlags(*watch_cmd, watch.output, "none");
   watch_cmd->callback([&] { action = [&] { return cli::JobWatchCommand(connection, watch); }; });
 
   cli::JobListOptions list;
   auto* list_cmd = jobs_cmd->add_subcommand("list", "list jobs");
-  list_cmd->add_option("--state", list.state, "only jobs in this state (queued, running, succeeded, failed, cancelled)");
+  list_cmd->add_option("--state", list.state,
+                       "only jobs in this state (queued, running, succeeded, failed, cancelled)");
   list_cmd->add_option("--page-size", list.page_size, "jobs per request");
   list_cmd->add_flag("--json", list.json, "one JSON object per job");
   list_cmd->callback([&] { action = [&] { return cli::JobListCommand(connection, list); }; });
@@ -204,18 +240,24 @@ int main(int argc, char** argv) {
   results_cmd->add_option("job", results.job_id, "job id")->required();
   results_cmd->add_option("--start-index", results.start_index, "first point index");
   AddOutputFlags(*results_cmd, results.output, "csv");
-  results_cmd->callback([&] { action = [&] { return cli::JobResultsCommand(connection, results); }; });
+  results_cmd->callback(
+      [&] { action = [&] { return cli::JobResultsCommand(connection, results); }; });
 
   // reproduce
   cli::ReproduceOptions reproduce;
   auto* reproduce_cmd = app.add_subcommand(
-      "reproduce", "recompute the paper's figures on the server; paper vs computed, under both presets");
-  reproduce_cmd->add_option("--points", reproduce.points, "stiffness values per Figure 4 curve, 5e7..6.5e8 N/m")
+      "reproduce",
+      "recompute the paper's figures on the server; paper vs computed, under both presets");
+  reproduce_cmd
+      ->add_option("--points", reproduce.points,
+                   "stiffness values per Figure 4 curve, 5e7..6.5e8 N/m")
       ->check(CLI::Range(2, 1000))
       ->capture_default_str();
-  reproduce_cmd->add_option("--out", reproduce.out_dir,
-                            "also write reproduction.json, reproduction.md and figure4.csv into this folder");
-  reproduce_cmd->add_option("--parallel", reproduce.parallel_calls, "calls in flight")->capture_default_str();
+  reproduce_cmd->add_option(
+      "--out", reproduce.out_dir,
+      "also write reproduction.json, reproduction.md and figure4.csv into this folder");
+  reproduce_cmd->add_option("--parallel", reproduce.parallel_calls, "calls in flight")
+      ->capture_default_str();
   reproduce_cmd->add_flag("--quiet,-q", reproduce.quiet, "no progress on stderr");
   reproduce_cmd->callback([&] {
     action = [&] {
@@ -226,14 +268,17 @@ int main(int argc, char** argv) {
 
   // info, health
   bool info_json = false;
-  auto* info_cmd = app.add_subcommand("info", "the server's model: parameters, presets, channels, limits");
+  auto* info_cmd =
+      app.add_subcommand("info", "the server's model: parameters, presets, channels, limits");
   info_cmd->add_flag("--json", info_json, "as JSON");
   info_cmd->callback([&] { action = [&] { return cli::InfoCommand(connection, info_json); }; });
 
   cli::HealthOptions health;
-  auto* health_cmd = app.add_subcommand("health", "grpc.health.v1 check: exit 0 if SERVING (container probe)");
+  auto* health_cmd =
+      app.add_subcommand("health", "grpc.health.v1 check: exit 0 if SERVING (container probe)");
   health_cmd->add_option("--service", health.service, "service name (default: the whole server)");
-  health_cmd->add_flag("--wait", health.wait, "wait for the server to come up (within --timeout, default 5 s)");
+  health_cmd->add_flag("--wait", health.wait,
+                       "wait for the server to come up (within --timeout, default 5 s)");
   health_cmd->add_flag("--quiet,-q", health.quiet, "print nothing");
   health_cmd->callback([&] { action = [&] { return cli::HealthCommand(connection, health); }; });
 

@@ -7,8 +7,9 @@
 
 namespace swingplate::cli {
 
-v1::Scenario PaperScenario(const std::string& preset, double stiffness, double delta_l, double delta_b,
-                           double damping, double friction_radius, double friction_torque) {
+v1::Scenario PaperScenario(const std::string& preset, double stiffness, double delta_l,
+                           double delta_b, double damping, double friction_radius,
+                           double friction_torque) {
   v1::Scenario s;
   s.set_preset(preset);
   auto* m = s.mutable_model();
@@ -23,8 +24,8 @@ v1::Scenario PaperScenario(const std::string& preset, double stiffness, double d
 }
 
 v1::Scenario ToScenario(const paper::Case& c) {
-  return PaperScenario(paper::PresetName(c.preset), c.stiffness, c.delta_l, c.delta_b, c.damping, c.friction_radius,
-                       c.friction_torque);
+  return PaperScenario(paper::PresetName(c.preset), c.stiffness, c.delta_l, c.delta_b, c.damping,
+                       c.friction_radius, c.friction_torque);
 }
 
 paper::RunMeasures MeasuresOf(const v1::Summary& s) {

@@ -15,8 +15,9 @@
 namespace swingplate::cli {
 
 // The paper's section 4 scenario for a preset (by name).
-v1::Scenario PaperScenario(const std::string& preset, double stiffness, double delta_l, double delta_b,
-                           double damping = 0.1, double friction_radius = 0.025, double friction_torque = 0.0);
+v1::Scenario PaperScenario(const std::string& preset, double stiffness, double delta_l,
+                           double delta_b, double damping = 0.1, double friction_radius = 0.025,
+                           double friction_torque = 0.0);
 v1::Scenario ToScenario(const paper::Case& c);
 
 paper::RunMeasures MeasuresOf(const v1::Summary& s);

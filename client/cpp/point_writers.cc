@@ -63,8 +63,8 @@ class TablePointWriter : public PointWriter {
         std::snprintf(line, sizeof line, "%-24s ", p.field().c_str());
         out_ << line;
       }
-      std::snprintf(line, sizeof line, "%6s %-18s %9s %12s %11s %14s\n", "index", "status", "tau [s]",
-                    "phi1(tau)", "dphi1 [%]", "max N2 [N]");
+      std::snprintf(line, sizeof line, "%6s %-18s %9s %12s %11s %14s\n", "index", "status",
+                    "tau [s]", "phi1(tau)", "dphi1 [%]", "max N2 [N]");
       out_ << line;
       header_written_ = true;
     }
@@ -123,14 +123,16 @@ std::string CsvField(const std::string& text) {
   return quoted + "\"";
 }
 
-CliResult<std::unique_ptr<PointWriter>> MakePointWriter(const std::string& format, std::ostream& out) {
+CliResult<std::unique_ptr<PointWriter>> MakePointWriter(const std::string& format,
+                                                        std::ostream& out) {
   if (format == "csv") return std::unique_ptr<PointWriter>(new CsvPointWriter(out));
   if (format == "jsonl") return std::unique_ptr<PointWriter>(new JsonLinesPointWriter(out));
   if (format == "table") return std::unique_ptr<PointWriter>(new TablePointWriter(out));
   return UsageError("--format must be csv, jsonl or table, not '" + format + "'");
 }
 
-std::unique_ptr<PointWriter> InIndexOrder(std::unique_ptr<PointWriter> writer, uint64_t first_index) {
+std::unique_ptr<PointWriter> InIndexOrder(std::unique_ptr<PointWriter> writer,
+                                          uint64_t first_index) {
   return std::make_unique<OrderedPointWriter>(std::move(writer), first_index);
 }
 

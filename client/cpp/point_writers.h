@@ -27,10 +27,12 @@ class PointWriter {
 };
 
 // `format`: csv, jsonl or table.
-CliResult<std::unique_ptr<PointWriter>> MakePointWriter(const std::string& format, std::ostream& out);
+CliResult<std::unique_ptr<PointWriter>> MakePointWriter(const std::string& format,
+                                                        std::ostream& out);
 
 // Rows by index starting at `first_index`; Finish() writes any rows left (gaps skipped).
-std::unique_ptr<PointWriter> InIndexOrder(std::unique_ptr<PointWriter> writer, uint64_t first_index = 0);
+std::unique_ptr<PointWriter> InIndexOrder(std::unique_ptr<PointWriter> writer,
+                                          uint64_t first_index = 0);
 
 // CSV field quoting (RFC 4180).
 std::string CsvField(const std::string& text);

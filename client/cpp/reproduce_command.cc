@@ -36,7 +36,8 @@ CliStatus ReproduceCommand(const ConnectionOptions& connection, const ReproduceO
   run.max_attempts = options.max_attempts;
   ProgressBar progress(std::cerr, IsTerminal(std::cerr), "reproduce");
   auto done = RunSweepInChunks(
-      *channel, connection, spec, run, [&](const v1::PointResult& point) { measures[point.index()] = MeasuresOf(point.summary()); },
+      *channel, connection, spec, run,
+      [&](const v1::PointResult& point) { measures[point.index()] = MeasuresOf(point.summary()); },
       [&](uint64_t count, uint64_t total) {
         if (!options.quiet) progress.Update(count, total);
       });
@@ -44,7 +45,8 @@ CliStatus ReproduceCommand(const ConnectionOptions& connection, const ReproduceO
   if (!done.ok()) return done.error();
 
   paper::Reproduction rep = plan.Evaluate(measures);
-  rep.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  rep.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << paper::ToText(rep, " (through the server)") << std::flush;
   if (options.out_dir.empty()) return Success();
   const std::filesystem::path out = options.out_dir;

@@ -10,7 +10,8 @@ namespace swingplate::cli {
 RpcErrorDetails DecodeErrorDetails(const grpc::Status& status) {
   RpcErrorDetails details;
   google::rpc::Status rich;
-  if (status.error_details().empty() || !rich.ParseFromString(status.error_details())) return details;
+  if (status.error_details().empty() || !rich.ParseFromString(status.error_details()))
+    return details;
   for (const auto& any : rich.details()) {
     google::rpc::BadRequest bad_request;
     google::rpc::QuotaFailure quota;
@@ -55,8 +56,9 @@ CliError RpcError(const grpc::Status& status, std::string_view what, std::string
   std::ostringstream text;
   switch (status.error_code()) {
     case grpc::StatusCode::UNAVAILABLE:
-      text << "cannot reach the server at '" << target << "' (" << what << "): "
-           << status.error_message() << "\n  is the server running? check --target (and --tls)";
+      text << "cannot reach the server at '" << target << "' (" << what
+           << "): " << status.error_message()
+           << "\n  is the server running? check --target (and --tls)";
       break;
     case grpc::StatusCode::DEADLINE_EXCEEDED:
       text << what << ": no answer from '" << target << "' within the deadline (raise --timeout)";
@@ -68,8 +70,8 @@ CliError RpcError(const grpc::Status& status, std::string_view what, std::string
       text << what << ": over a server limit: " << status.error_message();
       break;
     default:
-      text << what << " failed (" << static_cast<int>(status.error_code()) << "): "
-           << status.error_message();
+      text << what << " failed (" << static_cast<int>(status.error_code())
+           << "): " << status.error_message();
   }
   const RpcErrorDetails details = DecodeErrorDetails(status);
   for (const auto& [field, description] : details.field_violations) {

@@ -19,8 +19,9 @@ void PrintEvents(std::ostream& out, const std::vector<v1::Event>& events) {
   for (const auto& e : events) {
     std::string kind = v1::Event::Kind_Name(e.kind());
     char line[160];
-    std::snprintf(line, sizeof line, "  t = %.6f s  step %llu  %-20s hinge %u  value %.6g\n", e.time_s(),
-                  static_cast<unsigned long long>(e.step()), kind.c_str(), e.hinge(), e.value());
+    std::snprintf(line, sizeof line, "  t = %.6f s  step %llu  %-20s hinge %u  value %.6g\n",
+                  e.time_s(), static_cast<unsigned long long>(e.step()), kind.c_str(), e.hinge(),
+                  e.value());
     out << line;
   }
 }
@@ -126,10 +127,12 @@ CliStatus RunScenarioCommand(const ConnectionOptions& connection, const RunOptio
       return RpcError(status, "Simulate", connection.target);
     }
     if (progressed) {
-      std::cerr << "swingplate: stream interrupted (" << status.error_message() << "), resuming at sample "
-                << next_sample << "\n";
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));  // a draining server answers UNAVAILABLE at once
-      if (!WaitForServer(**channel, options.reconnect_s)) return RpcError(status, "Simulate", connection.target);
+      std::cerr << "swingplate: stream interrupted (" << status.error_message()
+                << "), resuming at sample " << next_sample << "\n";
+      std::this_thread::sleep_for(
+          std::chrono::milliseconds(100));  // a draining server answers UNAVAILABLE at once
+      if (!WaitForServer(**channel, options.reconnect_s))
+        return RpcError(status, "Simulate", connection.target);
     } else {
       std::this_thread::sleep_for(std::chrono::milliseconds(200 << failures));
     }

@@ -17,10 +17,18 @@ std::string JsonQuoted(std::string_view text) {
   std::string out = "\"";
   for (char c : text) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           char buffer[8];
@@ -110,7 +118,8 @@ CliResult<std::string> JsonFragment(std::string_view path, std::string_view valu
   size_t start = 0;
   while (true) {
     const size_t dot = path.find('.', start);
-    const std::string name(path.substr(start, dot == std::string_view::npos ? path.npos : dot - start));
+    const std::string name(
+        path.substr(start, dot == std::string_view::npos ? path.npos : dot - start));
     if (!std::regex_match(name, segment)) {
       return UsageError(Quote(path) + " is not a field path (dot-separated field names)");
     }
@@ -151,7 +160,8 @@ CliResult<v1::Scenario> BuildScenario(const ScenarioFlags& flags) {
   const auto& aliases = ScenarioAliases();
   for (size_t i = 0; i < aliases.size(); ++i) {
     if (!flags.alias_values[i]) continue;
-    const std::string assignment = std::string(aliases[i].path) + "=" + FormatDouble(*flags.alias_values[i]);
+    const std::string assignment =
+        std::string(aliases[i].path) + "=" + FormatDouble(*flags.alias_values[i]);
     if (auto set = ApplySet(assignment, &scenario); !set.ok()) {
       return set.error();
     }

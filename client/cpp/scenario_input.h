@@ -32,10 +32,10 @@ const std::vector<ScenarioAlias>& ScenarioAliases();
 std::string ExpandAlias(std::string_view path_or_alias);
 
 struct ScenarioFlags {
-  std::string file;                        // JSON scenario; empty = none
+  std::string file;  // JSON scenario; empty = none
   std::optional<std::string> preset;
   std::vector<std::optional<double>> alias_values;  // parallel to ScenarioAliases()
-  std::vector<std::string> sets;           // "path=value"
+  std::vector<std::string> sets;                    // "path=value"
   std::optional<std::string> label;
 
   ScenarioFlags() : alias_values(ScenarioAliases().size()) {}

@@ -18,8 +18,8 @@ struct SweepOptions {
   SweepFlags sweep;
   SweepRunOptions run;
   std::string format = "csv";
-  std::string output;  // file; empty = stdout
-  bool quiet = false;  // no progress
+  std::string output;    // file; empty = stdout
+  bool quiet = false;    // no progress
   bool dry_run = false;  // print the SweepSpec and its chunk plan, call nothing
 };
 

@@ -87,7 +87,8 @@ CliResult<std::vector<SweepChunk>> SplitSweep(const v1::SweepSpec& spec, uint64_
     for (uint64_t begin = 0; begin < total; begin += max_points) {
       const uint64_t end = std::min(total, begin + max_points);
       SweepChunk chunk{frame, begin, end - begin};
-      for (uint64_t i = begin; i < end; ++i) *chunk.spec.add_scenarios() = spec.scenarios(static_cast<int>(i));
+      for (uint64_t i = begin; i < end; ++i)
+        *chunk.spec.add_scenarios() = spec.scenarios(static_cast<int>(i));
       chunks.push_back(std::move(chunk));
     }
     return chunks;
@@ -101,7 +102,8 @@ CliResult<std::vector<SweepChunk>> SplitSweep(const v1::SweepSpec& spec, uint64_
     for (uint64_t begin = 0; begin < total; begin += max_points) {
       const uint64_t end = std::min(total, begin + max_points);
       SweepChunk chunk{frame, begin, end - begin};
-      for (int a = 0; a < axes; ++a) *chunk.spec.add_axes() = ListAxis(spec.axes(a), values[a], begin, end);
+      for (int a = 0; a < axes; ++a)
+        *chunk.spec.add_axes() = ListAxis(spec.axes(a), values[a], begin, end);
       chunks.push_back(std::move(chunk));
     }
     return chunks;

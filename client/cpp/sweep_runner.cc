@@ -35,7 +35,8 @@ class SweepState {
   uint64_t MissingIn(const SweepChunk& chunk) {
     std::lock_guard lock(mutex_);
     uint64_t missing = 0;
-    for (uint64_t i = chunk.first_index; i < chunk.first_index + chunk.count; ++i) missing += !seen_[i];
+    for (uint64_t i = chunk.first_index; i < chunk.first_index + chunk.count; ++i)
+      missing += !seen_[i];
     return missing;
   }
   // The first error wins; the others' calls are cancelled.
@@ -101,15 +102,16 @@ void RunChunk(v1::SimulationService::Stub& stub, const ConnectionOptions& connec
     if (status.ok()) {
       if (const uint64_t missing = state.MissingIn(chunk); missing > 0) {
         state.Fail({ExitCode::kServerError, "RunSweep ended without " + std::to_string(missing) +
-                                                " of its " + std::to_string(chunk.count) + " points"});
+                                                " of its " + std::to_string(chunk.count) +
+                                                " points"});
       }
       return;
     }
     if (!Transient(status.error_code()) || attempt >= attempts) {
       CliError error = RpcError(status, "RunSweep", connection.target);
       if (chunk.count < state.total()) {  // the server numbers points within the call
-        error.message += "\n  (the call had sweep points " + std::to_string(chunk.first_index) + ".." +
-                         std::to_string(chunk.first_index + chunk.count - 1) + ")";
+        error.message += "\n  (the call had sweep points " + std::to_string(chunk.first_index) +
+                         ".." + std::to_string(chunk.first_index + chunk.count - 1) + ")";
       }
       state.Fail(std::move(error));
       return;
@@ -128,9 +130,9 @@ CliResult<uint64_t> RunSweepInChunks(const std::shared_ptr<grpc::Channel>& chann
   if (!total.ok()) return total.error();
   const int parallel = std::max(1, options.parallel_calls);
   const uint64_t chunk_points =
-      options.chunk_points > 0
-          ? options.chunk_points
-          : std::max<uint64_t>(1, (*total + 4 * parallel - 1) / (4 * static_cast<uint64_t>(parallel)));
+      options.chunk_points > 0 ? options.chunk_points
+                               : std::max<uint64_t>(1, (*total + 4 * parallel - 1) /
+                                                           (4 * static_cast<uint64_t>(parallel)));
   auto chunks = SplitSweep(spec, chunk_points);
   if (!chunks.ok()) return chunks.error();
 

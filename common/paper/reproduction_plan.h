@@ -12,7 +12,6 @@
 #include <string>
 #include <vector>
 
-
 namespace swingplate::paper {
 
 inline constexpr int kPresets = 2;  // index 0: paper_reproduction, 1: as_printed
@@ -28,12 +27,13 @@ struct Case {
 
 // What the rows need from one run (units as in swingplate.v1.Summary).
 struct RunMeasures {
-  std::string status = "ok";  // ok, friction_locking, non_convergence, invalid, cancelled, time_limit
+  std::string status =
+      "ok";  // ok, friction_locking, non_convergence, invalid, cancelled, time_limit
   double tau_last_step_s = 0, phi1_tau_deg = 0, delta_phi1_percent = 0, max_phi1_dot_rad_s = 0;
   // The member force N2 (reading 4) and its statistics over the semicycle.
-  double n2_oscillation_end_phi1_deg = 0, n2_oscillation_end_time_s = 0, n2_rise_start_n = 0, n2_maximum_n = 0,
-         n2_end_value_n = 0, n2_max_mean_n = 0, n2_amplitude_at_max_mean_n = 0, n2_end_mean_n = 0,
-         n2_end_amplitude_n = 0;
+  double n2_oscillation_end_phi1_deg = 0, n2_oscillation_end_time_s = 0, n2_rise_start_n = 0,
+         n2_maximum_n = 0, n2_end_value_n = 0, n2_max_mean_n = 0, n2_amplitude_at_max_mean_n = 0,
+         n2_end_mean_n = 0, n2_end_amplitude_n = 0;
   double n2_min_n = 0, n2_max_n = 0, n2_last_n = 0;
 };
 
@@ -46,7 +46,7 @@ struct FigureRow {
   double paper = 0.0;
   double tolerance = 0.0;  // MODEL.md's stated agreement (0: not a check)
   double computed[kPresets] = {0.0, 0.0};
-  std::string note;        // explanation of a known discrepancy, if any
+  std::string note;  // explanation of a known discrepancy, if any
   bool Within(int preset) const;
 };
 
@@ -54,9 +54,9 @@ struct FigureRow {
 struct Figure4Curve {
   std::string label;  // "curve 1 (Dl = 0, Db = 0)"
   double delta_l = 0.0, delta_b = 0.0, friction_radius = 0.025, friction_torque = 0.0;
-  std::vector<double> stiffness;               // [N/m]
-  std::vector<double> delta_phi1[kPresets];    // [%]
-  std::vector<std::string> status[kPresets];   // locking where the plate stops early
+  std::vector<double> stiffness;              // [N/m]
+  std::vector<double> delta_phi1[kPresets];   // [%]
+  std::vector<std::string> status[kPresets];  // locking where the plate stops early
 };
 
 struct Reproduction {

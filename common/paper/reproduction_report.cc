@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <sstream>
 
-
 namespace swingplate::paper {
 namespace {
 
@@ -39,14 +38,16 @@ void CurvesJson(std::ostringstream& o, const std::vector<Figure4Curve>& curves) 
   o << "[";
   for (size_t k = 0; k < curves.size(); ++k) {
     const Figure4Curve& c = curves[k];
-    o << (k ? ",\n    " : "\n    ") << "{\"label\": " << Quote(c.label) << ", \"delta_l_m\": " << Number(c.delta_l)
-      << ", \"delta_b_m\": " << Number(c.delta_b) << ", \"friction_radius_m\": " << Number(c.friction_radius)
+    o << (k ? ",\n    " : "\n    ") << "{\"label\": " << Quote(c.label)
+      << ", \"delta_l_m\": " << Number(c.delta_l) << ", \"delta_b_m\": " << Number(c.delta_b)
+      << ", \"friction_radius_m\": " << Number(c.friction_radius)
       << ", \"friction_torque_nm\": " << Number(c.friction_torque) << ", \"stiffness_n_per_m\": [";
     for (size_t i = 0; i < c.stiffness.size(); ++i) o << (i ? ", " : "") << Number(c.stiffness[i]);
     o << "]";
     for (int p = 0; p < kPresets; ++p) {
       o << ", \"" << PresetName(p) << "\": {\"delta_phi1_percent\": [";
-      for (size_t i = 0; i < c.delta_phi1[p].size(); ++i) o << (i ? ", " : "") << Number(c.delta_phi1[p][i], 8);
+      for (size_t i = 0; i < c.delta_phi1[p].size(); ++i)
+        o << (i ? ", " : "") << Number(c.delta_phi1[p][i], 8);
       o << "], \"status\": [";
       for (size_t i = 0; i < c.status[p].size(); ++i) o << (i ? ", " : "") << Quote(c.status[p][i]);
       o << "]}";
@@ -60,16 +61,18 @@ void CurvesJson(std::ostringstream& o, const std::vector<Figure4Curve>& curves) 
 
 std::string ToJson(const Reproduction& r) {
   std::ostringstream o;
-  o << "{\n  \"scenarios\": " << r.scenarios << ",\n  \"wall_seconds\": " << Number(r.wall_seconds) << ",\n  \"rows\": [";
+  o << "{\n  \"scenarios\": " << r.scenarios << ",\n  \"wall_seconds\": " << Number(r.wall_seconds)
+    << ",\n  \"rows\": [";
   for (size_t i = 0; i < r.rows.size(); ++i) {
     const FigureRow& row = r.rows[i];
-    o << (i ? ",\n    " : "\n    ") << "{\"item\": " << Quote(row.item) << ", \"quantity\": " << Quote(row.quantity)
-      << ", \"condition\": " << Quote(row.condition) << ", \"unit\": " << Quote(row.unit)
-      << ", \"paper\": " << Number(row.paper, 9) << ", \"tolerance\": " << Number(row.tolerance);
+    o << (i ? ",\n    " : "\n    ") << "{\"item\": " << Quote(row.item)
+      << ", \"quantity\": " << Quote(row.quantity) << ", \"condition\": " << Quote(row.condition)
+      << ", \"unit\": " << Quote(row.unit) << ", \"paper\": " << Number(row.paper, 9)
+      << ", \"tolerance\": " << Number(row.tolerance);
     for (int p = 0; p < kPresets; ++p) {
       o << ", \"" << PresetName(p) << "\": {\"computed\": " << Number(row.computed[p], 9)
-        << ", \"difference\": " << Difference(row.computed[p], row.paper) << ", \"verdict\": " << Quote(Verdict(row, p))
-        << "}";
+        << ", \"difference\": " << Difference(row.computed[p], row.paper)
+        << ", \"verdict\": " << Quote(Verdict(row, p)) << "}";
     }
     o << ", \"note\": " << Quote(row.note) << "}";
   }
@@ -85,11 +88,13 @@ std::string ToJson(const Reproduction& r) {
 
 std::string ToMarkdown(const Reproduction& r) {
   std::ostringstream o;
-  o << "| item | quantity | condition | paper | reproduction preset | diff | as printed | diff | agreement |\n"
+  o << "| item | quantity | condition | paper | reproduction preset | diff | as printed | diff | "
+       "agreement |\n"
        "|---|---|---|---:|---:|---:|---:|---:|---|\n";
   for (const FigureRow& row : r.rows) {
     const std::string unit = row.unit.empty() ? "" : " " + row.unit;
-    o << "| " << row.item << " | " << row.quantity << " | " << row.condition << " | " << Number(row.paper, 7) << unit;
+    o << "| " << row.item << " | " << row.quantity << " | " << row.condition << " | "
+      << Number(row.paper, 7) << unit;
     for (int p = 0; p < kPresets; ++p)
       o << " | " << Number(row.computed[p], 7) << " | " << Difference(row.computed[p], row.paper);
     o << " | ";
@@ -108,14 +113,16 @@ std::string Figure4Csv(const Reproduction& r) {
   std::ostringstream o;
   o << "figure,curve,preset,stiffness_n_per_m,delta_phi1_percent,status\n";
   const std::pair<const char*, const std::vector<Figure4Curve>*> families[3] = {
-      {"figure4", &r.figure4}, {"figure4_r050", &r.figure4_r050}, {"figure4_m0_100", &r.figure4_m0_100}};
+      {"figure4", &r.figure4},
+      {"figure4_r050", &r.figure4_r050},
+      {"figure4_m0_100", &r.figure4_m0_100}};
   for (const auto& [name, curves] : families) {
     for (size_t k = 0; k < curves->size(); ++k) {
       const Figure4Curve& c = (*curves)[k];
       for (int p = 0; p < kPresets; ++p) {
         for (size_t i = 0; i < c.stiffness.size(); ++i) {
-          o << name << "," << k + 1 << "," << PresetName(p) << "," << Number(c.stiffness[i], 10) << ","
-            << Number(c.delta_phi1[p][i], 10) << "," << c.status[p][i] << "\n";
+          o << name << "," << k + 1 << "," << PresetName(p) << "," << Number(c.stiffness[i], 10)
+            << "," << Number(c.delta_phi1[p][i], 10) << "," << c.status[p][i] << "\n";
         }
       }
     }
@@ -126,17 +133,20 @@ std::string Figure4Csv(const Reproduction& r) {
 std::string ToText(const Reproduction& r, const std::string& suffix) {
   std::ostringstream o;
   char line[512];
-  std::snprintf(line, sizeof line, "%-4s %-46s %-44s %12s %12s %10s %12s %10s  %s\n", "item", "quantity", "condition",
-                "paper", "reproduction", "diff", "as printed", "diff", "agreement");
+  std::snprintf(line, sizeof line, "%-4s %-46s %-44s %12s %12s %10s %12s %10s  %s\n", "item",
+                "quantity", "condition", "paper", "reproduction", "diff", "as printed", "diff",
+                "agreement");
   o << line;
   for (const FigureRow& row : r.rows) {
-    std::snprintf(line, sizeof line, "%-4s %-46.46s %-44.44s %12.7g %12.7g %10.3g %12.7g %10.3g  %s\n", row.item.c_str(),
-                  row.quantity.c_str(), row.condition.c_str(), row.paper, row.computed[0], row.computed[0] - row.paper,
-                  row.computed[1], row.computed[1] - row.paper,
-                  row.tolerance > 0 ? (Verdict(row, 0) + " / " + Verdict(row, 1)).c_str() : "info");
+    std::snprintf(
+        line, sizeof line, "%-4s %-46.46s %-44.44s %12.7g %12.7g %10.3g %12.7g %10.3g  %s\n",
+        row.item.c_str(), row.quantity.c_str(), row.condition.c_str(), row.paper, row.computed[0],
+        row.computed[0] - row.paper, row.computed[1], row.computed[1] - row.paper,
+        row.tolerance > 0 ? (Verdict(row, 0) + " / " + Verdict(row, 1)).c_str() : "info");
     o << line;
   }
-  std::snprintf(line, sizeof line, "%ld scenarios in %.2f s%s\n", r.scenarios, r.wall_seconds, suffix.c_str());
+  std::snprintf(line, sizeof line, "%ld scenarios in %.2f s%s\n", r.scenarios, r.wall_seconds,
+                suffix.c_str());
   o << line;
   return o.str();
 }

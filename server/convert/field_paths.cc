@@ -28,14 +28,18 @@ constexpr UniformField kUniformFields[] = {
 
 // Fields whose unset value means "no change" (0), independent of the preset:
 // the resolved scenario folds them into other values.
-constexpr std::string_view kZeroWhenUnset[] = {
-    "model.delta_l_m", "model.delta_b_m", "initial.equilibrium.l1_offset_m", "initial.equilibrium.phi7_offset_deg"};
+constexpr std::string_view kZeroWhenUnset[] = {"model.delta_l_m", "model.delta_b_m",
+                                               "initial.equilibrium.l1_offset_m",
+                                               "initial.equilibrium.phi7_offset_deg"};
 
 // Resolved values that include a design variant; their own default is the
 // preset's value before the variant.
-constexpr std::string_view kBeforeDesignVariant[] = {"model.link2.length_m", "model.plate.b1_m", "model.plate.b2_m"};
+constexpr std::string_view kBeforeDesignVariant[] = {"model.link2.length_m", "model.plate.b1_m",
+                                                     "model.plate.b2_m"};
 
-bool StartsWith(std::string_view s, std::string_view prefix) { return s.substr(0, prefix.size()) == prefix; }
+bool StartsWith(std::string_view s, std::string_view prefix) {
+  return s.substr(0, prefix.size()) == prefix;
+}
 bool EndsWith(std::string_view s, std::string_view suffix) {
   return s.size() >= suffix.size() && s.substr(s.size() - suffix.size()) == suffix;
 }
@@ -82,10 +86,11 @@ Result<double> UnsetValue(const v1::Scenario& m, const std::string& path) {
     const bool damping = !u.per_hinge && u.member_field != "stiffness_n_per_m";
     for (int i = 1; i <= members; ++i) {
       const std::string member = (u.per_hinge ? "hinge" : "link") + std::to_string(i);
-      const Message& msg =
-          m.model().GetReflection()->GetMessage(m.model(), v1::Model::descriptor()->FindFieldByName(member));
-      const bool own = damping ? HasField(msg, "viscosity_n_s_per_m") || HasField(msg, "damping_factor")
-                               : HasField(msg, u.member_field);
+      const Message& msg = m.model().GetReflection()->GetMessage(
+          m.model(), v1::Model::descriptor()->FindFieldByName(member));
+      const bool own = damping
+                           ? HasField(msg, "viscosity_n_s_per_m") || HasField(msg, "damping_factor")
+                           : HasField(msg, u.member_field);
       if (!own) return ResolvedValue(m, "model." + member + "." + std::string(u.member_field));
     }
     // Every member has its own value: the uniform one has no effect.
@@ -137,7 +142,8 @@ const std::vector<std::pair<std::string, std::string>>& ScenarioAliases() {
   return aliases;
 }
 
-Result<std::string> CanonicalScenarioPath(std::string_view path_or_alias, std::string_view field_name_for_errors) {
+Result<std::string> CanonicalScenarioPath(std::string_view path_or_alias,
+                                          std::string_view field_name_for_errors) {
   std::string path(path_or_alias);
   for (const auto& [alias, canonical] : ScenarioAliases()) {
     if (alias == path_or_alias) {
@@ -145,7 +151,8 @@ Result<std::string> CanonicalScenarioPath(std::string_view path_or_alias, std::s
       break;
     }
   }
-  Result<FieldChain> chain = ResolveNumericPath(*v1::Scenario::descriptor(), path, field_name_for_errors);
+  Result<FieldChain> chain =
+      ResolveNumericPath(*v1::Scenario::descriptor(), path, field_name_for_errors);
   if (!chain.ok()) return chain.status();
   return path;
 }
@@ -189,7 +196,8 @@ Result<double> GetSummaryNumber(const v1::Summary& summary, std::string_view pat
   std::vector<std::string> segments;
   for (size_t start = 0;;) {
     const size_t dot = path.find('.', start);
-    segments.emplace_back(path.substr(start, dot == std::string_view::npos ? std::string_view::npos : dot - start));
+    segments.emplace_back(
+        path.substr(start, dot == std::string_view::npos ? std::string_view::npos : dot - start));
     if (dot == std::string_view::npos) break;
     start = dot + 1;
   }
@@ -198,25 +206,29 @@ Result<double> GetSummaryNumber(const v1::Summary& summary, std::string_view pat
     const bool last = i + 1 == segments.size();
     const FieldDescriptor* field = current->GetDescriptor()->FindFieldByName(segments[i]);
     if (field == nullptr) {
-      return Status::InvalidArgument(name, "unknown summary field " + quoted + ": " + current->GetDescriptor()->name() +
+      return Status::InvalidArgument(name, "unknown summary field " + quoted + ": " +
+                                               current->GetDescriptor()->name() +
                                                " has no field \"" + segments[i] + "\"");
     }
     const auto& r = *current->GetReflection();
     if (field->is_repeated()) {
       // The next segment selects an element: a channel name or an index.
       if (last) {
-        return Status::InvalidArgument(name, quoted + ": \"" + segments[i] +
-                                                 "\" is repeated; name an element (a channel such as N2, or an index)");
+        return Status::InvalidArgument(
+            name, quoted + ": \"" + segments[i] +
+                      "\" is repeated; name an element (a channel such as N2, or an index)");
       }
       const std::string& key = segments[++i];
       const bool element_last = i + 1 == segments.size();
       const int size = r.FieldSize(*current, field);
       const int index = IsIndex(key) ? std::stoi(key) : -1;
       if (field->cpp_type() != FieldDescriptor::CPPTYPE_MESSAGE) {
-        if (!IsNumericField(*field) || !element_last) return Status::InvalidArgument(name, quoted + " is not a numeric field");
+        if (!IsNumericField(*field) || !element_last)
+          return Status::InvalidArgument(name, quoted + " is not a numeric field");
         if (index < 0 || index >= size) {
-          return Status::InvalidArgument(name, quoted + ": index \"" + key + "\" out of range (size " +
-                                                   std::to_string(size) + ")");
+          return Status::InvalidArgument(
+              name,
+              quoted + ": index \"" + key + "\" out of range (size " + std::to_string(size) + ")");
         }
         return ReadRepeatedNumber(*current, *field, index);
       }
@@ -224,13 +236,17 @@ Result<double> GetSummaryNumber(const v1::Summary& summary, std::string_view pat
       for (int e = 0; e < size && element == nullptr; ++e) {
         const Message& candidate = r.GetRepeatedMessage(*current, field, e);
         const FieldDescriptor* channel = candidate.GetDescriptor()->FindFieldByName("channel");
-        if (channel != nullptr && candidate.GetReflection()->GetString(candidate, channel) == key) element = &candidate;
+        if (channel != nullptr && candidate.GetReflection()->GetString(candidate, channel) == key)
+          element = &candidate;
       }
-      if (element == nullptr && index >= 0 && index < size) element = &r.GetRepeatedMessage(*current, field, index);
+      if (element == nullptr && index >= 0 && index < size)
+        element = &r.GetRepeatedMessage(*current, field, index);
       if (element == nullptr) {
-        return Status::InvalidArgument(name, quoted + ": this summary has no element \"" + key + "\" in " + segments[i - 1]);
+        return Status::InvalidArgument(
+            name, quoted + ": this summary has no element \"" + key + "\" in " + segments[i - 1]);
       }
-      if (element_last) return Status::InvalidArgument(name, quoted + " names a message, not a number");
+      if (element_last)
+        return Status::InvalidArgument(name, quoted + " names a message, not a number");
       current = element;
       continue;
     }

@@ -46,8 +46,8 @@ Result<FieldChain> ResolveNumericPath(const Descriptor& type, std::string_view p
     const size_t dot = rest.find('.');
     const std::string segment(rest.substr(0, dot));
     if (current == nullptr) {
-      return Status::InvalidArgument(name, quoted + " is not a field path: \"" + chain.back()->name() +
-                                               "\" has no fields");
+      return Status::InvalidArgument(
+          name, quoted + " is not a field path: \"" + chain.back()->name() + "\" has no fields");
     }
     const FieldDescriptor* field = current->FindFieldByName(segment);
     if (field == nullptr) {
@@ -60,7 +60,8 @@ Result<FieldChain> ResolveNumericPath(const Descriptor& type, std::string_view p
     chain.push_back(field);
     if (dot == std::string_view::npos) break;
     rest = rest.substr(dot + 1);
-    current = field->cpp_type() == FieldDescriptor::CPPTYPE_MESSAGE ? field->message_type() : nullptr;
+    current =
+        field->cpp_type() == FieldDescriptor::CPPTYPE_MESSAGE ? field->message_type() : nullptr;
   }
   const FieldDescriptor& leaf = *chain.back();
   if (!IsNumericField(leaf)) {
@@ -73,27 +74,40 @@ Result<FieldChain> ResolveNumericPath(const Descriptor& type, std::string_view p
 double ReadNumber(const Message& message, const FieldDescriptor& field) {
   const Reflection& r = *message.GetReflection();
   switch (field.cpp_type()) {
-    case FieldDescriptor::CPPTYPE_DOUBLE: return r.GetDouble(message, &field);
-    case FieldDescriptor::CPPTYPE_FLOAT: return r.GetFloat(message, &field);
-    case FieldDescriptor::CPPTYPE_INT32: return r.GetInt32(message, &field);
-    case FieldDescriptor::CPPTYPE_INT64: return static_cast<double>(r.GetInt64(message, &field));
-    case FieldDescriptor::CPPTYPE_UINT32: return r.GetUInt32(message, &field);
-    case FieldDescriptor::CPPTYPE_UINT64: return static_cast<double>(r.GetUInt64(message, &field));
-    default: return std::numeric_limits<double>::quiet_NaN();
+    case FieldDescriptor::CPPTYPE_DOUBLE:
+      return r.GetDouble(message, &field);
+    case FieldDescriptor::CPPTYPE_FLOAT:
+      return r.GetFloat(message, &field);
+    case FieldDescriptor::CPPTYPE_INT32:
+      return r.GetInt32(message, &field);
+    case FieldDescriptor::CPPTYPE_INT64:
+      return static_cast<double>(r.GetInt64(message, &field));
+    case FieldDescriptor::CPPTYPE_UINT32:
+      return r.GetUInt32(message, &field);
+    case FieldDescriptor::CPPTYPE_UINT64:
+      return static_cast<double>(r.GetUInt64(message, &field));
+    default:
+      return std::numeric_limits<double>::quiet_NaN();
   }
 }
 
 double ReadRepeatedNumber(const Message& message, const FieldDescriptor& field, int index) {
   const Reflection& r = *message.GetReflection();
   switch (field.cpp_type()) {
-    case FieldDescriptor::CPPTYPE_DOUBLE: return r.GetRepeatedDouble(message, &field, index);
-    case FieldDescriptor::CPPTYPE_FLOAT: return r.GetRepeatedFloat(message, &field, index);
-    case FieldDescriptor::CPPTYPE_INT32: return r.GetRepeatedInt32(message, &field, index);
-    case FieldDescriptor::CPPTYPE_INT64: return static_cast<double>(r.GetRepeatedInt64(message, &field, index));
-    case FieldDescriptor::CPPTYPE_UINT32: return r.GetRepeatedUInt32(message, &field, index);
+    case FieldDescriptor::CPPTYPE_DOUBLE:
+      return r.GetRepeatedDouble(message, &field, index);
+    case FieldDescriptor::CPPTYPE_FLOAT:
+      return r.GetRepeatedFloat(message, &field, index);
+    case FieldDescriptor::CPPTYPE_INT32:
+      return r.GetRepeatedInt32(message, &field, index);
+    case FieldDescriptor::CPPTYPE_INT64:
+      return static_cast<double>(r.GetRepeatedInt64(message, &field, index));
+    case FieldDescriptor::CPPTYPE_UINT32:
+      return r.GetRepeatedUInt32(message, &field, index);
     case FieldDescriptor::CPPTYPE_UINT64:
       return static_cast<double>(r.GetRepeatedUInt64(message, &field, index));
-    default: return std::numeric_limits<double>::quiet_NaN();
+    default:
+      return std::numeric_limits<double>::quiet_NaN();
   }
 }
 
@@ -130,14 +144,20 @@ Status WriteNumber(Message* message, const FieldChain& chain, double value,
     return Status::InvalidArgument(name, std::string("must be an integer in ") + range);
   };
   switch (leaf.cpp_type()) {
-    case FieldDescriptor::CPPTYPE_DOUBLE: r.SetDouble(current, &leaf, value); break;
-    case FieldDescriptor::CPPTYPE_FLOAT: r.SetFloat(current, &leaf, static_cast<float>(value)); break;
+    case FieldDescriptor::CPPTYPE_DOUBLE:
+      r.SetDouble(current, &leaf, value);
+      break;
+    case FieldDescriptor::CPPTYPE_FLOAT:
+      r.SetFloat(current, &leaf, static_cast<float>(value));
+      break;
     case FieldDescriptor::CPPTYPE_INT32:
-      if (!IntegralIn(value, -2147483648.0, 2147483647.0)) return integer_error("-2147483648..2147483647");
+      if (!IntegralIn(value, -2147483648.0, 2147483647.0))
+        return integer_error("-2147483648..2147483647");
       r.SetInt32(current, &leaf, static_cast<int32_t>(value));
       break;
     case FieldDescriptor::CPPTYPE_INT64:
-      if (!IntegralIn(value, -9223372036854775808.0, 9223372036854774784.0)) return integer_error("the int64 range");
+      if (!IntegralIn(value, -9223372036854775808.0, 9223372036854774784.0))
+        return integer_error("the int64 range");
       r.SetInt64(current, &leaf, static_cast<int64_t>(value));
       break;
     case FieldDescriptor::CPPTYPE_UINT32:
@@ -156,7 +176,8 @@ Status WriteNumber(Message* message, const FieldChain& chain, double value,
 
 namespace {
 
-Status VisitSetNumbers(const Message& message, const std::string& prefix, const NumberVisitor& visit) {
+Status VisitSetNumbers(const Message& message, const std::string& prefix,
+                       const NumberVisitor& visit) {
   const Descriptor& type = *message.GetDescriptor();
   const Reflection& r = *message.GetReflection();
   for (int i = 0; i < type.field_count(); ++i) {

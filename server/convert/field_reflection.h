@@ -8,14 +8,14 @@
 // Thread safety: stateless functions; descriptors are immutable.
 #pragma once
 
+#include <google/protobuf/descriptor.h>
+#include <google/protobuf/message.h>
+
 #include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <google/protobuf/descriptor.h>
-#include <google/protobuf/message.h>
 
 #include "solver/status.h"
 
@@ -31,14 +31,16 @@ std::string Quoted(std::string_view text);
 
 // Resolves `path` in `type`. InvalidArgument(field_name_for_errors, rule) when a
 // segment is unknown, repeated, or the leaf is not a numeric scalar.
-Result<FieldChain> ResolveNumericPath(const google::protobuf::Descriptor& type, std::string_view path,
+Result<FieldChain> ResolveNumericPath(const google::protobuf::Descriptor& type,
+                                      std::string_view path,
                                       std::string_view field_name_for_errors);
 
 // The leaf value if every message on the chain and the leaf itself are set.
 std::optional<double> ReadIfSet(const google::protobuf::Message& message, const FieldChain& chain);
 
 // A singular numeric field's value (its default when unset).
-double ReadNumber(const google::protobuf::Message& message, const google::protobuf::FieldDescriptor& field);
+double ReadNumber(const google::protobuf::Message& message,
+                  const google::protobuf::FieldDescriptor& field);
 
 // One element of a repeated numeric field.
 double ReadRepeatedNumber(const google::protobuf::Message& message,
@@ -51,8 +53,8 @@ Status WriteNumber(google::protobuf::Message* message, const FieldChain& chain, 
 
 // Calls visit(path, field, value) for every set singular numeric field, depth
 // first in field-number order; stops at and returns the first non-OK Status.
-using NumberVisitor =
-    std::function<Status(const std::string& path, const google::protobuf::FieldDescriptor& field, double value)>;
+using NumberVisitor = std::function<Status(
+    const std::string& path, const google::protobuf::FieldDescriptor& field, double value)>;
 Status ForEachSetNumber(const google::protobuf::Message& message, const NumberVisitor& visit);
 
 }  // namespace swingplate::convert

@@ -10,8 +10,8 @@ namespace {
 bool IsPathText(std::string_view s) {
   if (s.empty()) return false;
   for (char c : s) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
-                    c == '.' || c == '[' || c == ']';
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '_' || c == '.' || c == '[' || c == ']';
     if (!ok) return false;
   }
   return true;
@@ -39,7 +39,8 @@ Status JsonError(std::string_view text) {
       rest = rest.substr(colon);
     }
   }
-  if (field.empty() || rest.rfind(": ", 0) != 0) return Status::InvalidArgument("json", std::string(text));
+  if (field.empty() || rest.rfind(": ", 0) != 0)
+    return Status::InvalidArgument("json", std::string(text));
   rest.remove_prefix(2);
   if (rest == "Cannot find field.") return Status::InvalidArgument(field, "unknown field");
   return Status::InvalidArgument(field, std::string(rest));

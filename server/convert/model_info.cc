@@ -23,19 +23,23 @@ v1::ModelInfo BuildModelInfo() {
     p.set_min(spec.min);
     p.set_max(spec.max);
     p.set_min_exclusive(spec.min_exclusive);
-    p.set_description(spec.max_exclusive ? spec.description + " (the maximum is exclusive)" : spec.description);
+    p.set_description(spec.max_exclusive ? spec.description + " (the maximum is exclusive)"
+                                         : spec.description);
   }
 
   v1::PresetInfo& printed = *info.add_presets();
   printed.set_name(std::string(PresetName(Preset::kAsPrinted)));
   printed.set_description(
-      "the paper's section 4 values as printed (J1 = J2 = J3 = 0.4167 kg m^2) and the true static equilibrium "
+      "the paper's section 4 values as printed (J1 = J2 = J3 = 0.4167 kg m^2) and the true static "
+      "equilibrium "
       "as initial state; the default");
   v1::PresetInfo& reproduction = *info.add_presets();
   reproduction.set_name(std::string(PresetName(Preset::kPaperReproduction)));
   reproduction.set_description(
-      "the setting that reproduces the paper's figures (MODEL.md readings 2-3): J_k = 0.714 kg m^2 from the "
-      "stated Je = 3005.892 kg m^2, and every spring starting delta_l_m shorter than in static equilibrium "
+      "the setting that reproduces the paper's figures (MODEL.md readings 2-3): J_k = 0.714 kg m^2 "
+      "from the "
+      "stated Je = 3005.892 kg m^2, and every spring starting delta_l_m shorter than in static "
+      "equilibrium "
       "(initial.equilibrium.start_short_by_delta_l defaults to true)");
 
   for (int c = 0; c < kNumChannels; ++c) {

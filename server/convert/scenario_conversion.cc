@@ -20,7 +20,9 @@ struct DampingInput {
   double value = 0.0;
 };
 
-std::array<const v1::Link*, 3> Links(const v1::Model& m) { return {&m.link1(), &m.link2(), &m.link3()}; }
+std::array<const v1::Link*, 3> Links(const v1::Model& m) {
+  return {&m.link1(), &m.link2(), &m.link3()};
+}
 std::array<const v1::Hinge*, 6> Hinges(const v1::Model& m) {
   return {&m.hinge1(), &m.hinge2(), &m.hinge3(), &m.hinge4(), &m.hinge5(), &m.hinge6()};
 }
@@ -77,8 +79,10 @@ Parameters ResolveParameters(const v1::Model& m, Preset preset) {
   }
   const auto hinges = Hinges(m);
   for (size_t j = 0; j < 6; ++j) {
-    if (hinges[j]->has_friction_radius_m()) p.hinges[j].friction_radius = hinges[j]->friction_radius_m();
-    if (hinges[j]->has_friction_torque_nm()) p.hinges[j].friction_torque = hinges[j]->friction_torque_nm();
+    if (hinges[j]->has_friction_radius_m())
+      p.hinges[j].friction_radius = hinges[j]->friction_radius_m();
+    if (hinges[j]->has_friction_torque_nm())
+      p.hinges[j].friction_torque = hinges[j]->friction_torque_nm();
   }
 
   // 4. design variant.
@@ -86,9 +90,10 @@ Parameters ResolveParameters(const v1::Model& m, Preset preset) {
 
   // 5. damping factors -> viscosities with each member's own stiffness.
   for (size_t k = 0; k < 3; ++k) {
-    p.links[k].viscosity = damping[k].is_viscosity
-                               ? damping[k].value
-                               : ViscosityFromDampingFactor(damping[k].value, p.links[k].stiffness, p.plate_mass);
+    p.links[k].viscosity =
+        damping[k].is_viscosity
+            ? damping[k].value
+            : ViscosityFromDampingFactor(damping[k].value, p.links[k].stiffness, p.plate_mass);
   }
   return p;
 }
@@ -100,8 +105,9 @@ InitialCondition ResolveInitial(const v1::Scenario& message, const Parameters& p
   if (in.has_explicit_state()) {
     const v1::ExplicitState& e = in.explicit_state();
     ic.kind = InitialCondition::Kind::kExplicit;
-    ic.position = Vector3(DegreesToRadians(e.has_phi1_deg() ? e.phi1_deg() : kDefaultPhi1Degrees),
-                          e.has_l1_m() ? e.l1_m() : p.links[0].length, DegreesToRadians(e.phi7_deg()));
+    ic.position =
+        Vector3(DegreesToRadians(e.has_phi1_deg() ? e.phi1_deg() : kDefaultPhi1Degrees),
+                e.has_l1_m() ? e.l1_m() : p.links[0].length, DegreesToRadians(e.phi7_deg()));
     ic.velocity = Vector3(e.phi1_dot_rad_s(), e.l1_dot_m_s(), e.phi7_dot_rad_s());
     return ic;
   }
@@ -111,8 +117,8 @@ InitialCondition ResolveInitial(const v1::Scenario& message, const Parameters& p
   ic.l1_offset = e.l1_offset_m();
   ic.phi7_offset = DegreesToRadians(e.phi7_offset_deg());
   // MODEL.md reading 3: under paper_reproduction the springs start Dl short.
-  const bool start_short =
-      e.has_start_short_by_delta_l() ? e.start_short_by_delta_l() : preset == Preset::kPaperReproduction;
+  const bool start_short = e.has_start_short_by_delta_l() ? e.start_short_by_delta_l()
+                                                          : preset == Preset::kPaperReproduction;
   if (start_short) ic.l1_offset -= message.model().delta_l_m();
   ic.velocity = Vector3(e.phi1_dot_rad_s(), e.l1_dot_m_s(), e.phi7_dot_rad_s());
   return ic;
@@ -121,15 +127,19 @@ InitialCondition ResolveInitial(const v1::Scenario& message, const Parameters& p
 // Step 7.
 SolverOptions ResolveSolver(const v1::SolverOptions& in) {
   SolverOptions o;
-  o.friction_method =
-      in.friction_method() == v1::FRICTION_METHOD_NEWTON ? FrictionMethod::kNewton : FrictionMethod::kFixedPoint;
-  o.formulation = in.formulation() == v1::FORMULATION_NEWTON_EULER ? DynamicsFormulation::kNewtonEuler
-                                                                    : DynamicsFormulation::kLagrange;
-  o.integrator = in.integrator() == v1::INTEGRATOR_DORMAND_PRINCE_45 ? IntegratorKind::kDormandPrince45
-                                                                      : IntegratorKind::kRungeKutta4;
+  o.friction_method = in.friction_method() == v1::FRICTION_METHOD_NEWTON
+                          ? FrictionMethod::kNewton
+                          : FrictionMethod::kFixedPoint;
+  o.formulation = in.formulation() == v1::FORMULATION_NEWTON_EULER
+                      ? DynamicsFormulation::kNewtonEuler
+                      : DynamicsFormulation::kLagrange;
+  o.integrator = in.integrator() == v1::INTEGRATOR_DORMAND_PRINCE_45
+                     ? IntegratorKind::kDormandPrince45
+                     : IntegratorKind::kRungeKutta4;
   if (in.has_friction_tolerance_nm()) o.friction_tolerance = in.friction_tolerance_nm();
   // Range-checked (1..10000) by CheckMessageRules before this cast.
-  if (in.has_friction_max_iterations()) o.friction_max_iterations = static_cast<int>(in.friction_max_iterations());
+  if (in.has_friction_max_iterations())
+    o.friction_max_iterations = static_cast<int>(in.friction_max_iterations());
   if (in.has_step_s()) o.step = in.step_s();
   if (in.has_relative_tolerance()) o.relative_tolerance = in.relative_tolerance();
   if (in.has_absolute_tolerance()) o.absolute_tolerance = in.absolute_tolerance();
@@ -141,11 +151,18 @@ SolverOptions ResolveSolver(const v1::SolverOptions& in) {
 StopCondition ResolveStop(const v1::StopCondition& in) {
   StopCondition s;
   switch (in.kind()) {
-    case v1::STOP_SEMICYCLES: s.kind = StopCondition::Kind::kSemicycles; break;
-    case v1::STOP_FINAL_TIME: s.kind = StopCondition::Kind::kFinalTime; break;
-    default: s.kind = StopCondition::Kind::kFirstSemicycle; break;
+    case v1::STOP_SEMICYCLES:
+      s.kind = StopCondition::Kind::kSemicycles;
+      break;
+    case v1::STOP_FINAL_TIME:
+      s.kind = StopCondition::Kind::kFinalTime;
+      break;
+    default:
+      s.kind = StopCondition::Kind::kFirstSemicycle;
+      break;
   }
-  if (in.has_semicycles()) s.semicycles = static_cast<int>(in.semicycles());  // range-checked (1..1000)
+  if (in.has_semicycles())
+    s.semicycles = static_cast<int>(in.semicycles());  // range-checked (1..1000)
   if (in.has_final_time_s()) s.final_time = in.final_time_s();
   if (in.has_max_time_s()) s.max_time = in.max_time_s();
   return s;
@@ -183,7 +200,8 @@ v1::Scenario ToMessage(const Scenario& scenario, std::string_view label) {
   // The uniform values are stated only when every member / hinge agrees (they
   // are then what a reader expects to find there); per-member values follow.
   const auto& l = p.links;
-  if (l[0].stiffness == l[1].stiffness && l[1].stiffness == l[2].stiffness) m.set_stiffness_n_per_m(l[0].stiffness);
+  if (l[0].stiffness == l[1].stiffness && l[1].stiffness == l[2].stiffness)
+    m.set_stiffness_n_per_m(l[0].stiffness);
   if (l[0].viscosity == l[1].viscosity && l[1].viscosity == l[2].viscosity)
     m.set_viscosity_n_s_per_m(l[0].viscosity);
   bool same_radius = true, same_torque = true;
@@ -238,12 +256,15 @@ v1::Scenario ToMessage(const Scenario& scenario, std::string_view label) {
 
   const SolverOptions& o = scenario.solver;
   v1::SolverOptions& so = *out.mutable_solver();
-  so.set_friction_method(o.friction_method == FrictionMethod::kNewton ? v1::FRICTION_METHOD_NEWTON
-                                                                      : v1::FRICTION_METHOD_FIXED_POINT);
-  so.set_formulation(o.formulation == DynamicsFormulation::kNewtonEuler ? v1::FORMULATION_NEWTON_EULER
-                                                                        : v1::FORMULATION_LAGRANGE);
-  so.set_integrator(o.integrator == IntegratorKind::kDormandPrince45 ? v1::INTEGRATOR_DORMAND_PRINCE_45
-                                                                     : v1::INTEGRATOR_RK4);
+  so.set_friction_method(o.friction_method == FrictionMethod::kNewton
+                             ? v1::FRICTION_METHOD_NEWTON
+                             : v1::FRICTION_METHOD_FIXED_POINT);
+  so.set_formulation(o.formulation == DynamicsFormulation::kNewtonEuler
+                         ? v1::FORMULATION_NEWTON_EULER
+                         : v1::FORMULATION_LAGRANGE);
+  so.set_integrator(o.integrator == IntegratorKind::kDormandPrince45
+                        ? v1::INTEGRATOR_DORMAND_PRINCE_45
+                        : v1::INTEGRATOR_RK4);
   so.set_friction_tolerance_nm(o.friction_tolerance);
   so.set_friction_max_iterations(static_cast<uint32_t>(o.friction_max_iterations));
   so.set_step_s(o.step);
@@ -255,9 +276,15 @@ v1::Scenario ToMessage(const Scenario& scenario, std::string_view label) {
   const StopCondition& st = scenario.stop;
   v1::StopCondition& sm = *out.mutable_stop();
   switch (st.kind) {
-    case StopCondition::Kind::kSemicycles: sm.set_kind(v1::STOP_SEMICYCLES); break;
-    case StopCondition::Kind::kFinalTime: sm.set_kind(v1::STOP_FINAL_TIME); break;
-    case StopCondition::Kind::kFirstSemicycle: sm.set_kind(v1::STOP_FIRST_SEMICYCLE); break;
+    case StopCondition::Kind::kSemicycles:
+      sm.set_kind(v1::STOP_SEMICYCLES);
+      break;
+    case StopCondition::Kind::kFinalTime:
+      sm.set_kind(v1::STOP_FINAL_TIME);
+      break;
+    case StopCondition::Kind::kFirstSemicycle:
+      sm.set_kind(v1::STOP_FIRST_SEMICYCLE);
+      break;
   }
   sm.set_semicycles(static_cast<uint32_t>(st.semicycles));
   sm.set_final_time_s(st.final_time);

@@ -11,12 +11,18 @@ namespace {
 
 v1::RunStatus RunStatusToMessage(RunStatus status) {
   switch (status) {
-    case RunStatus::kOk: return v1::RUN_STATUS_OK;
-    case RunStatus::kFrictionLocking: return v1::RUN_STATUS_FRICTION_LOCKING;
-    case RunStatus::kNonConvergence: return v1::RUN_STATUS_NON_CONVERGENCE;
-    case RunStatus::kInvalid: return v1::RUN_STATUS_INVALID;
-    case RunStatus::kCancelled: return v1::RUN_STATUS_CANCELLED;
-    case RunStatus::kTimeLimit: return v1::RUN_STATUS_TIME_LIMIT;
+    case RunStatus::kOk:
+      return v1::RUN_STATUS_OK;
+    case RunStatus::kFrictionLocking:
+      return v1::RUN_STATUS_FRICTION_LOCKING;
+    case RunStatus::kNonConvergence:
+      return v1::RUN_STATUS_NON_CONVERGENCE;
+    case RunStatus::kInvalid:
+      return v1::RUN_STATUS_INVALID;
+    case RunStatus::kCancelled:
+      return v1::RUN_STATUS_CANCELLED;
+    case RunStatus::kTimeLimit:
+      return v1::RUN_STATUS_TIME_LIMIT;
   }
   return v1::RUN_STATUS_UNSPECIFIED;
 }
@@ -92,8 +98,10 @@ v1::Summary ToMessage(const Summary& summary) {
   out.set_delta_phi1_percent(summary.delta_phi1);
   out.set_max_phi1_dot_rad_s(summary.max_phi1_dot);
   for (double t : summary.semicycle_end_times) out.add_semicycle_end_times_s(t);
-  for (double phi : summary.semicycle_end_phi1) out.add_semicycle_end_phi1_deg(RadiansToDegrees(phi));
-  for (int c = kForceChannelFirst; c <= kForceChannelLast; ++c) Fill(summary.force(c), c, out.add_forces());
+  for (double phi : summary.semicycle_end_phi1)
+    out.add_semicycle_end_phi1_deg(RadiansToDegrees(phi));
+  for (int c = kForceChannelFirst; c <= kForceChannelLast; ++c)
+    Fill(summary.force(c), c, out.add_forces());
   constexpr int kMemberChannels[3] = {kN2, kN4, kN6};
   for (size_t k = 0; k < 3; ++k) Fill(summary.members[k], kMemberChannels[k], out.add_members());
   Fill(summary.stats, out.mutable_stats());

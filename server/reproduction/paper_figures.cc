@@ -10,7 +10,8 @@ namespace swingplate::reproduction {
 
 Preset PresetAt(int index) { return index == 0 ? Preset::kPaperReproduction : Preset::kAsPrinted; }
 
-Scenario PaperScenario(Preset preset, double c, double dl, double db, double damping, double r, double m0) {
+Scenario PaperScenario(Preset preset, double c, double dl, double db, double damping, double r,
+                       double m0) {
   Scenario s;
   s.parameters = PresetParameters(preset);
   for (LinkParameters& l : s.parameters.links) {
@@ -27,8 +28,8 @@ Scenario PaperScenario(Preset preset, double c, double dl, double db, double dam
 }
 
 Scenario ToScenario(const paper::Case& c) {
-  return PaperScenario(PresetAt(c.preset), c.stiffness, c.delta_l, c.delta_b, c.damping, c.friction_radius,
-                       c.friction_torque);
+  return PaperScenario(PresetAt(c.preset), c.stiffness, c.delta_l, c.delta_b, c.damping,
+                       c.friction_radius, c.friction_torque);
 }
 
 paper::RunMeasures MeasuresOf(const Summary& s) {
@@ -76,7 +77,8 @@ paper::Reproduction ComputeReproduction(int stiffness_points, int threads) {
   worker();
   for (std::thread& t : pool) t.join();
   paper::Reproduction rep = plan.Evaluate(results);
-  rep.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  rep.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return rep;
 }
 

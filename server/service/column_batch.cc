@@ -17,7 +17,8 @@ void StoreLittleEndian(const double* values, size_t n, char* out) {
     for (size_t i = 0; i < n; ++i) {
       uint64_t bits;
       std::memcpy(&bits, &values[i], sizeof bits);
-      for (int b = 0; b < 8; ++b) out[i * 8 + static_cast<size_t>(b)] = static_cast<char>(bits >> (8 * b));
+      for (int b = 0; b < 8; ++b)
+        out[i * 8 + static_cast<size_t>(b)] = static_cast<char>(bits >> (8 * b));
     }
   }
 }
@@ -27,7 +28,8 @@ void StoreLittleEndian(const double* values, size_t n, char* out) {
 ColumnBatch::ColumnBatch(std::vector<int> channels, uint32_t capacity)
     : channels_(std::move(channels)), capacity_(std::max(1u, capacity)) {
   all_channels_ = channels_.size() == static_cast<size_t>(kNumChannels);
-  for (size_t c = 0; all_channels_ && c < channels_.size(); ++c) all_channels_ = channels_[c] == static_cast<int>(c);
+  for (size_t c = 0; all_channels_ && c < channels_.size(); ++c)
+    all_channels_ = channels_[c] == static_cast<int>(c);
   rows_.resize(size_t{capacity_} * channels_.size());
 }
 
@@ -36,14 +38,16 @@ void ColumnBatch::Append(const SampleValues& sample) {
   if (all_channels_) {
     std::memcpy(row, sample.data(), sizeof(double) * static_cast<size_t>(kNumChannels));
   } else {
-    for (size_t c = 0; c < channels_.size(); ++c) row[c] = sample[static_cast<size_t>(channels_[c])];
+    for (size_t c = 0; c < channels_.size(); ++c)
+      row[c] = sample[static_cast<size_t>(channels_[c])];
   }
   ++count_;
 }
 
 void ColumnBatch::MoveInto(v1::SampleBatch* batch) {
   batch->set_count(count_);
-  batch->set_data(reinterpret_cast<const char*>(rows_.data()), size_t{count_} * channels_.size() * sizeof(double));
+  batch->set_data(reinterpret_cast<const char*>(rows_.data()),
+                  size_t{count_} * channels_.size() * sizeof(double));
   count_ = 0;
 }
 

@@ -5,8 +5,8 @@
 #include <limits>
 #include <memory>
 #include <mutex>
-#include <optional>
 #include <numeric>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -87,7 +87,8 @@ class EvaluateReactor final : public grpc::ServerUnaryReactor {
     Violations violations;
     if (n == 0) violations.Add("scenarios", "at least one scenario is required");
     const v1::SensitivityRequest& sens = request_.sensitivity();
-    const double relative_step = sens.relative_step() == 0 ? kDefaultRelativeStep : sens.relative_step();
+    const double relative_step =
+        sens.relative_step() == 0 ? kDefaultRelativeStep : sens.relative_step();
     if (!std::isfinite(relative_step) || !(relative_step > 0) || relative_step > 0.5) {
       violations.Add("sensitivity.relative_step", "must be in (0, 0.5] (0 = default 1e-4)");
     }
@@ -104,8 +105,8 @@ class EvaluateReactor final : public grpc::ServerUnaryReactor {
       if (path.ok()) {
         paths.push_back(*path);
       } else {
-        violations.Add(field, path.status().rule().empty() ? path.status().message()
-                                                          : path.status().rule());
+        violations.Add(
+            field, path.status().rule().empty() ? path.status().message() : path.status().rule());
       }
     }
     // Output paths are checked against a summary that has every entry.
@@ -120,7 +121,7 @@ class EvaluateReactor final : public grpc::ServerUnaryReactor {
       Result<double> value = convert::GetSummaryNumber(probe, sens.outputs(o), field);
       if (!value.ok()) {
         violations.Add(field, value.status().rule().empty() ? value.status().message()
-                                                           : value.status().rule());
+                                                            : value.status().rule());
       }
     }
     const uint64_t runs_per_scenario = 1 + 2 * static_cast<uint64_t>(paths.size());
@@ -141,7 +142,8 @@ class EvaluateReactor final : public grpc::ServerUnaryReactor {
         violations.Add(scenario.status(), where);
         continue;
       }
-      if (grpc::Status limit = CheckRunLimits(*scenario, env_.limits, where); !limit.ok()) return limit;
+      if (grpc::Status limit = CheckRunLimits(*scenario, env_.limits, where); !limit.ok())
+        return limit;
       const size_t base = runs_.size();
       base_runs_.push_back(base);
       runs_.push_back({std::move(scenario).value(), message.label(), {}});
@@ -217,9 +219,9 @@ class EvaluateReactor final : public grpc::ServerUnaryReactor {
     if (bytes > env_.limits.max_message_bytes) {
       response_->Clear();
       return FinishWith(ResourceExhausted(
-          "max_message_bytes", "the response would take " + std::to_string(bytes) +
-                                   " bytes, limit " + std::to_string(env_.limits.max_message_bytes) +
-                                   "; send fewer scenarios per call"));
+          "max_message_bytes",
+          "the response would take " + std::to_string(bytes) + " bytes, limit " +
+              std::to_string(env_.limits.max_message_bytes) + "; send fewer scenarios per call"));
     }
     FinishWith(grpc::Status::OK);
   }

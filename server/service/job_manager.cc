@@ -37,7 +37,8 @@ grpc::Status BuildJobPlan(const v1::SubmitJobRequest& request, const ServiceLimi
                           SweepPlan* plan, PointOptions* options) {
   switch (request.work_case()) {
     case v1::SubmitJobRequest::kSweep:
-      if (grpc::Status s = SweepPlan::Build(request.sweep(), "sweep", limits, plan); !s.ok()) return s;
+      if (grpc::Status s = SweepPlan::Build(request.sweep(), "sweep", limits, plan); !s.ok())
+        return s;
       break;
     case v1::SubmitJobRequest::kScenario:
       *plan = SweepPlan::Single(request.scenario(), "scenario");
@@ -102,9 +103,9 @@ grpc::Status JobManager::Submit(const v1::SubmitJobRequest& request, v1::Job* jo
   }
   auto same_request = [&request](const StoredJob& existing, v1::Job* out) {
     if (!google::protobuf::util::MessageDifferencer::Equals(existing.request, request)) {
-      return grpc::Status(grpc::StatusCode::ALREADY_EXISTS,
-                          "request_id: already used by " + existing.job.job_id() +
-                              " for a different request");
+      return grpc::Status(
+          grpc::StatusCode::ALREADY_EXISTS,
+          "request_id: already used by " + existing.job.job_id() + " for a different request");
     }
     *out = existing.job;
     return grpc::Status::OK;
@@ -170,7 +171,8 @@ Status JobManager::Start(const StoredJob& stored) {
   const uint64_t done_before = plan.size() - pending.size();
   job.set_state(v1::JOB_STATE_RUNNING);
   if (job.started_unix_s() == 0) job.set_started_unix_s(UnixNow());
-  auto running = std::make_shared<RunningJob>(std::move(plan), std::move(options), job, done_before);
+  auto running =
+      std::make_shared<RunningJob>(std::move(plan), std::move(options), job, done_before);
   running->job.mutable_progress()->CopyFrom(running->clock.Make(done_before));
   if (Status st = store_->UpdateJob(running->job); !st.ok()) return st;
   {
@@ -239,7 +241,8 @@ void JobManager::Finished(const std::shared_ptr<RunningJob>& job, bool stopped) 
       }
       if (IsTerminal(job->job.state())) {
         if (Status s = store_->UpdateJob(job->job); !s.ok()) {
-          Log(LogLevel::kError, "job state not stored", {{"job_id", job_id}, {"error", s.message()}});
+          Log(LogLevel::kError, "job state not stored",
+              {{"job_id", job_id}, {"error", s.message()}});
         }
         Log(LogLevel::kInfo, "job finished",
             {{"job_id", job_id}, {"state", v1::JobState_Name(job->job.state())}});
@@ -285,7 +288,8 @@ grpc::Status JobManager::Cancel(const std::string& job_id, v1::Job* out) {
   }
   Result<std::optional<StoredJob>> stored = store_->GetJob(job_id);
   if (!stored.ok()) return FromStore(stored.status());
-  if (!stored->has_value()) return grpc::Status(grpc::StatusCode::NOT_FOUND, "job_id: no job " + job_id);
+  if (!stored->has_value())
+    return grpc::Status(grpc::StatusCode::NOT_FOUND, "job_id: no job " + job_id);
   v1::Job job = (*stored)->job;
   if (!IsTerminal(job.state())) {
     job.set_state(v1::JOB_STATE_CANCELLED);
@@ -302,7 +306,8 @@ Status JobManager::ResumeUnfinished() {
   if (!jobs.ok()) return jobs.status();
   for (const StoredJob& job : *jobs) {
     Log(LogLevel::kInfo, "job resumed",
-        {{"job_id", job.job.job_id()}, {"done", std::to_string(job.job.progress().done())},
+        {{"job_id", job.job.job_id()},
+         {"done", std::to_string(job.job.progress().done())},
          {"total", std::to_string(job.job.progress().total())}});
     if (Status s = Start(job); !s.ok()) return s;
   }

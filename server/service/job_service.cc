@@ -46,13 +46,18 @@ class WatchCall : public std::enable_shared_from_this<WatchCall> {
  public:
   WatchCall(JobManager* manager, const ServiceEnvironment* env, std::string job_id, uint64_t from,
             std::shared_ptr<WatchOutlet> outlet)
-      : manager_(manager), env_(env), job_id_(std::move(job_id)), next_(from), outlet_(std::move(outlet)) {}
+      : manager_(manager),
+        env_(env),
+        job_id_(std::move(job_id)),
+        next_(from),
+        outlet_(std::move(outlet)) {}
 
   // The subscription keeps the call alive while it waits for the job; Close()
   // ends it. A cancelled call is woken to close itself.
   void Start() {
     auto self = shared_from_this();
-    manager_->Subscribe(job_id_, [self] { self->Wake(); }, &token_);
+    manager_->Subscribe(
+        job_id_, [self] { self->Wake(); }, &token_);
     outlet_->OnCancelled([self] { self->Wake(); });
     Wake();
   }
@@ -77,7 +82,8 @@ class WatchCall : public std::enable_shared_from_this<WatchCall> {
 
   void Produce() {
     if (closed_) return;
-    if (outlet_->cancelled()) return Close(grpc::Status(grpc::StatusCode::CANCELLED, "call cancelled"));
+    if (outlet_->cancelled())
+      return Close(grpc::Status(grpc::StatusCode::CANCELLED, "call cancelled"));
     v1::Job job;
     if (grpc::Status s = LoadJob(manager_->store(), job_id_, &job); !s.ok()) return Close(s);
     if (!sent_first_) {
@@ -90,11 +96,13 @@ class WatchCall : public std::enable_shared_from_this<WatchCall> {
       const size_t room = outlet_->capacity() - std::min(outlet_->capacity(), outlet_->queued());
       if (room == 0) {
         if (outlet_->ParkUntilSpace([self = shared_from_this()] { self->Wake(); })) return;
-        if (outlet_->cancelled()) return Close(grpc::Status(grpc::StatusCode::CANCELLED, "call cancelled"));
+        if (outlet_->cancelled())
+          return Close(grpc::Status(grpc::StatusCode::CANCELLED, "call cancelled"));
         continue;
       }
       const size_t want = std::min(room, kWatchReadAhead);
-      Result<std::vector<StoredResult>> results = manager_->store()->ResultsByArrival(job_id_, next_, want);
+      Result<std::vector<StoredResult>> results =
+          manager_->store()->ResultsByArrival(job_id_, next_, want);
       if (!results.ok()) return Close(ToGrpcStatus(results.status(), ""));
       for (StoredResult& r : *results) {
         v1::JobUpdate update;
@@ -112,8 +120,9 @@ class WatchCall : public std::enable_shared_from_this<WatchCall> {
       outlet_->Push(std::move(last), /*force=*/true);
       Close(grpc::Status::OK);
     } else if (manager_->paused()) {
-      Close(grpc::Status(grpc::StatusCode::UNAVAILABLE,
-                         "server is draining; watch again with from_index " + std::to_string(next_)));
+      Close(
+          grpc::Status(grpc::StatusCode::UNAVAILABLE,
+                       "server is draining; watch again with from_index " + std::to_string(next_)));
     }
     // Otherwise the job manager wakes us after its next result or state change.
   }
@@ -158,15 +167,17 @@ grpc::ServerUnaryReactor* JobServiceImpl::SubmitJob(grpc::CallbackServerContext*
 }
 
 grpc::ServerUnaryReactor* JobServiceImpl::GetJob(grpc::CallbackServerContext* context,
-                                                 const v1::GetJobRequest* request, v1::Job* response) {
+                                                 const v1::GetJobRequest* request,
+                                                 v1::Job* response) {
   return FinishNow(context, "GetJob", LoadJob(manager_->store(), request->job_id(), response));
 }
 
-grpc::ServerWriteReactor<v1::JobUpdate>* JobServiceImpl::WatchJob(grpc::CallbackServerContext* /*context*/,
-                                                                 const v1::WatchJobRequest* request) {
+grpc::ServerWriteReactor<v1::JobUpdate>* JobServiceImpl::WatchJob(
+    grpc::CallbackServerContext* /*context*/, const v1::WatchJobRequest* request) {
   auto record = std::make_shared<CallRecord>("WatchJob", 0);
-  WatchOutlet::Endpoints ends = WatchOutlet::Create(
-      env_->stream_queue_messages, env_->writer, [record](const grpc::Status& s) { record->Done(s); });
+  WatchOutlet::Endpoints ends =
+      WatchOutlet::Create(env_->stream_queue_messages, env_->writer,
+                          [record](const grpc::Status& s) { record->Done(s); });
   auto call = std::make_shared<WatchCall>(manager_, env_, request->job_id(), request->from_index(),
                                           ends.outlet);
   call->Start();
@@ -182,11 +193,13 @@ grpc::ServerUnaryReactor* JobServiceImpl::CancelJob(grpc::CallbackServerContext*
 grpc::ServerUnaryReactor* JobServiceImpl::ListJobs(grpc::CallbackServerContext* context,
                                                    const v1::ListJobsRequest* request,
                                                    v1::ListJobsResponse* response) {
-  const uint32_t page_size = request->page_size() == 0 ? kDefaultListPageSize : request->page_size();
+  const uint32_t page_size =
+      request->page_size() == 0 ? kDefaultListPageSize : request->page_size();
   if (page_size > kMaxListPageSize) {
     return FinishNow(context, "ListJobs", InvalidArgument("page_size", "must be <= 1000"));
   }
-  Result<JobPage> page = manager_->store()->ListJobs(request->state(), page_size, request->page_token());
+  Result<JobPage> page =
+      manager_->store()->ListJobs(request->state(), page_size, request->page_token());
   if (!page.ok()) return FinishNow(context, "ListJobs", ToGrpcStatus(page.status(), ""));
   for (v1::Job& job : page->jobs) *response->add_jobs() = std::move(job);
   response->set_next_page_token(page->next_page_token);
@@ -196,11 +209,13 @@ grpc::ServerUnaryReactor* JobServiceImpl::ListJobs(grpc::CallbackServerContext* 
 grpc::ServerUnaryReactor* JobServiceImpl::GetJobResults(grpc::CallbackServerContext* context,
                                                         const v1::GetJobResultsRequest* request,
                                                         v1::GetJobResultsResponse* response) {
-  const uint32_t page_size = request->page_size() == 0 ? kDefaultResultsPageSize : request->page_size();
+  const uint32_t page_size =
+      request->page_size() == 0 ? kDefaultResultsPageSize : request->page_size();
   if (page_size > kMaxResultsPageSize) {
     return FinishNow(context, "GetJobResults", InvalidArgument("page_size", "must be <= 10000"));
   }
-  if (grpc::Status s = LoadJob(manager_->store(), request->job_id(), response->mutable_job()); !s.ok()) {
+  if (grpc::Status s = LoadJob(manager_->store(), request->job_id(), response->mutable_job());
+      !s.ok()) {
     return FinishNow(context, "GetJobResults", s);
   }
   const uint64_t max_bytes = env_->limits.max_message_bytes > 2 * kPageOverheadBytes

@@ -5,9 +5,9 @@
 
 #include "convert/scenario_conversion.h"
 #include "service/column_batch.h"
-#include "solver/simulation.h"
 #include "service/rpc_errors.h"
 #include "service/scenario_run.h"
+#include "solver/simulation.h"
 
 namespace swingplate::service {
 namespace {
@@ -45,11 +45,11 @@ class HistoryRecorder final : public SampleSink {
 };
 
 grpc::Status TooLarge(uint64_t index, uint64_t bytes, const ServiceLimits& limits) {
-  return ResourceExhausted("max_message_bytes",
-                           "the history of point " + std::to_string(index) + " takes " +
-                               std::to_string(bytes) + " bytes, limit " +
-                               std::to_string(limits.max_message_bytes) +
-                               "; set history.max_samples or fewer channels");
+  return ResourceExhausted("max_message_bytes", "the history of point " + std::to_string(index) +
+                                                    " takes " + std::to_string(bytes) +
+                                                    " bytes, limit " +
+                                                    std::to_string(limits.max_message_bytes) +
+                                                    "; set history.max_samples or fewer channels");
 }
 
 }  // namespace

@@ -11,7 +11,8 @@ namespace {
 // Forwards samples and events to an optional inner sink and stops on `stop`.
 class ForwardingStopSink final : public SampleSink {
  public:
-  ForwardingStopSink(const std::atomic<bool>* stop, SampleSink* inner) : stop_(stop), inner_(inner) {}
+  ForwardingStopSink(const std::atomic<bool>* stop, SampleSink* inner)
+      : stop_(stop), inner_(inner) {}
   void OnSample(long index, const SampleValues& sample) override {
     if (inner_ != nullptr) inner_->OnSample(index, sample);
   }

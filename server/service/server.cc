@@ -63,11 +63,12 @@ Result<std::unique_ptr<SwingplateServer>> SwingplateServer::Start(const ServerOp
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
   grpc::ServerBuilder builder;
   builder.AddListeningPort(options.listen, *credentials, &s->port_);
-  builder.SetMaxReceiveMessageSize(static_cast<int>(
-      std::min<uint64_t>(options.limits.max_message_bytes, INT32_MAX)));
+  builder.SetMaxReceiveMessageSize(
+      static_cast<int>(std::min<uint64_t>(options.limits.max_message_bytes, INT32_MAX)));
   if (options.max_connection_age.count() > 0) {
-    builder.AddChannelArgument(GRPC_ARG_MAX_CONNECTION_AGE_MS,
-                               static_cast<int>(std::min<int64_t>(options.max_connection_age.count(), INT32_MAX)));
+    builder.AddChannelArgument(
+        GRPC_ARG_MAX_CONNECTION_AGE_MS,
+        static_cast<int>(std::min<int64_t>(options.max_connection_age.count(), INT32_MAX)));
     // No forced close afterwards: a stream in progress keeps its connection.
     builder.AddChannelArgument(GRPC_ARG_MAX_CONNECTION_AGE_GRACE_MS, INT32_MAX);
   }
@@ -85,8 +86,10 @@ Result<std::unique_ptr<SwingplateServer>> SwingplateServer::Start(const ServerOp
     Log(LogLevel::kError, "jobs not resumed", {{"error", resumed.message()}});
   }
   Log(LogLevel::kInfo, "listening",
-      {{"address", options.listen}, {"port", std::to_string(s->port_)},
-       {"threads", std::to_string(s->pool_->size())}, {"db", options.db_path},
+      {{"address", options.listen},
+       {"port", std::to_string(s->port_)},
+       {"threads", std::to_string(s->pool_->size())},
+       {"db", options.db_path},
        {"tls", options.tls_cert_file.empty() ? "off" : "on"}});
   return s;
 }
@@ -96,7 +99,8 @@ void SwingplateServer::Shutdown(std::chrono::milliseconds grace,
   if (shut_down_) return;
   shut_down_ = true;
   Log(LogLevel::kInfo, "draining",
-      {{"grace_ms", std::to_string(grace.count())}, {"drain_delay_ms", std::to_string(drain_delay.count())}});
+      {{"grace_ms", std::to_string(grace.count())},
+       {"drain_delay_ms", std::to_string(drain_delay.count())}});
   if (auto* health = server_->GetHealthCheckService()) health->SetServingStatus(false);
   if (drain_delay.count() > 0) std::this_thread::sleep_for(drain_delay);
   jobs_->Pause();

@@ -40,10 +40,18 @@ using Outlet = StreamOutlet<v1::SimulateResponse>;
 v1::Event ToEventMessage(const Event& e) {
   v1::Event m;
   switch (e.kind) {
-    case Event::Kind::kSemicycleEnd: m.set_kind(v1::Event::SEMICYCLE_END); break;
-    case Event::Kind::kFrictionSignChange: m.set_kind(v1::Event::FRICTION_SIGN_CHANGE); break;
-    case Event::Kind::kFrictionLocking: m.set_kind(v1::Event::FRICTION_LOCKING); break;
-    case Event::Kind::kNonConvergence: m.set_kind(v1::Event::NON_CONVERGENCE); break;
+    case Event::Kind::kSemicycleEnd:
+      m.set_kind(v1::Event::SEMICYCLE_END);
+      break;
+    case Event::Kind::kFrictionSignChange:
+      m.set_kind(v1::Event::FRICTION_SIGN_CHANGE);
+      break;
+    case Event::Kind::kFrictionLocking:
+      m.set_kind(v1::Event::FRICTION_LOCKING);
+      break;
+    case Event::Kind::kNonConvergence:
+      m.set_kind(v1::Event::NON_CONVERGENCE);
+      break;
   }
   m.set_time_s(e.time);
   m.set_step(static_cast<uint64_t>(std::max<long>(0, e.step)));
@@ -62,8 +70,8 @@ uint64_t SampleCountUpperBound(const Scenario& s) {
 class SimulateCall : public std::enable_shared_from_this<SimulateCall> {
  public:
   SimulateCall(const ServiceEnvironment& env, Scenario scenario, std::string label,
-               HistoryLayout layout, uint32_t batch_size, uint64_t resume_from,
-               bool include_events, std::shared_ptr<Outlet> outlet)
+               HistoryLayout layout, uint32_t batch_size, uint64_t resume_from, bool include_events,
+               std::shared_ptr<Outlet> outlet)
       : env_(env),
         scenario_(std::move(scenario)),
         label_(std::move(label)),
@@ -115,14 +123,17 @@ class SimulateCall : public std::enable_shared_from_this<SimulateCall> {
     Result<Summary> result = Simulate(scenario_, &sink);
     if (!result.ok()) return outlet_->Close(ToGrpcStatus(result.status(), "scenario"));
     switch (outcome_) {
-      case Outcome::kParked: return Park();
-      case Outcome::kCancelled: return CloseCancelled();
+      case Outcome::kParked:
+        return Park();
+      case Outcome::kCancelled:
+        return CloseCancelled();
       case Outcome::kLimit:
         return outlet_->Close(ResourceExhausted(
             "max_samples_per_call", "the stream would send more than " +
                                         std::to_string(env_.limits.max_samples_per_call) +
                                         " samples"));
-      case Outcome::kRunning: break;
+      case Outcome::kRunning:
+        break;
     }
     if (outlet_->cancelled() || result->status == RunStatus::kCancelled) return CloseCancelled();
     if (batch_.count() > 0) EmitBatch(/*force=*/true);
@@ -186,7 +197,8 @@ class SimulateCall : public std::enable_shared_from_this<SimulateCall> {
 
   bool OnEvent(const Event& event, uint64_t* events_seen) {
     if (!include_events_) return true;
-    if (static_cast<uint64_t>(std::max<long>(0, event.step)) < resume_from_ * decimation_) return true;
+    if (static_cast<uint64_t>(std::max<long>(0, event.step)) < resume_from_ * decimation_)
+      return true;
     if ((*events_seen)++ < events_sent_) return true;  // sent before a park
     v1::SimulateResponse response;
     *response.mutable_event() = ToEventMessage(event);
@@ -213,7 +225,8 @@ class SimulateCall : public std::enable_shared_from_this<SimulateCall> {
   bool Emit(v1::SimulateResponse response, bool force) {
     // The forced tail (last batch, summary) is written from this thread: the
     // run is over, a hand-off would only add latency.
-    if (force) return outlet_->Push(std::move(response), true, /*defer_write=*/false) || Cancelled();
+    if (force)
+      return outlet_->Push(std::move(response), true, /*defer_write=*/false) || Cancelled();
     while (!outlet_->Push(std::move(response), false)) {
       if (outlet_->cancelled()) return Cancelled();
       if (!outlet_->WaitForSpace(env_.park_after)) {
@@ -231,8 +244,8 @@ class SimulateCall : public std::enable_shared_from_this<SimulateCall> {
   }
 
   void Park() {
-    Log(LogLevel::kDebug, "stream parked", {{"method", "Simulate"},
-                                             {"next_sample", std::to_string(next_sample_)}});
+    Log(LogLevel::kDebug, "stream parked",
+        {{"method", "Simulate"}, {"next_sample", std::to_string(next_sample_)}});
     auto self = shared_from_this();
     if (!outlet_->ParkUntilSpace([self] { self->Schedule(); })) Schedule();
   }
@@ -264,12 +277,12 @@ class SimulateCall : public std::enable_shared_from_this<SimulateCall> {
 }  // namespace
 
 grpc::ServerWriteReactor<v1::SimulateResponse>* StartSimulate(grpc::CallbackServerContext* context,
-                                                             const v1::SimulateRequest& request,
-                                                             const ServiceEnvironment& env) {
+                                                              const v1::SimulateRequest& request,
+                                                              const ServiceEnvironment& env) {
   (void)context;
   auto record = std::make_shared<CallRecord>("Simulate", 1);
-  Outlet::Endpoints ends = Outlet::Create(
-      env.stream_queue_messages, env.writer, [record](const grpc::Status& s) { record->Done(s); });
+  Outlet::Endpoints ends = Outlet::Create(env.stream_queue_messages, env.writer,
+                                          [record](const grpc::Status& s) { record->Done(s); });
 
   Violations violations;
   Result<Scenario> scenario = convert::ResolveScenario(request.scenario());
@@ -302,10 +315,9 @@ grpc::ServerWriteReactor<v1::SimulateResponse>* StartSimulate(grpc::CallbackServ
   ends.outlet->SetPrepare([channels = layout.channels.size()](v1::SimulateResponse* response) {
     if (response->has_batch()) ToWireLayout(response->mutable_batch(), channels);
   });
-  auto call = std::make_shared<SimulateCall>(env, std::move(scenario).value(),
-                                             request.scenario().label(), std::move(layout),
-                                             batch_size, request.resume_from_sample(),
-                                             request.include_events(), ends.outlet);
+  auto call = std::make_shared<SimulateCall>(
+      env, std::move(scenario).value(), request.scenario().label(), std::move(layout), batch_size,
+      request.resume_from_sample(), request.include_events(), ends.outlet);
   call->Schedule();
   return ends.reactor;
 }

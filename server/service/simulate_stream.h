@@ -29,7 +29,7 @@
 namespace swingplate::service {
 
 grpc::ServerWriteReactor<v1::SimulateResponse>* StartSimulate(grpc::CallbackServerContext* context,
-                                                             const v1::SimulateRequest& request,
-                                                             const ServiceEnvironment& env);
+                                                              const v1::SimulateRequest& request,
+                                                              const ServiceEnvironment& env);
 
 }  // namespace swingplate::service

@@ -16,13 +16,13 @@ class SimulationServiceImpl final : public v1::SimulationService::CallbackServic
  public:
   explicit SimulationServiceImpl(const ServiceEnvironment* env);
 
-  grpc::ServerWriteReactor<v1::SimulateResponse>* Simulate(grpc::CallbackServerContext* context,
-                                                          const v1::SimulateRequest* request) override;
+  grpc::ServerWriteReactor<v1::SimulateResponse>* Simulate(
+      grpc::CallbackServerContext* context, const v1::SimulateRequest* request) override;
   grpc::ServerUnaryReactor* Evaluate(grpc::CallbackServerContext* context,
                                      const v1::EvaluateRequest* request,
                                      v1::EvaluateResponse* response) override;
   grpc::ServerWriteReactor<v1::SweepResponse>* RunSweep(grpc::CallbackServerContext* context,
-                                                       const v1::SweepRequest* request) override;
+                                                        const v1::SweepRequest* request) override;
   grpc::ServerUnaryReactor* GetModelInfo(grpc::CallbackServerContext* context,
                                          const v1::GetModelInfoRequest* request,
                                          v1::ModelInfo* response) override;

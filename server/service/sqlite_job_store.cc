@@ -43,7 +43,9 @@ class Statement {
   }
 
   Statement& Bind(int i, std::string_view text) {
-    if (ok()) rc_ = sqlite3_bind_text(stmt_, i, text.data(), static_cast<int>(text.size()), SQLITE_TRANSIENT);
+    if (ok())
+      rc_ =
+          sqlite3_bind_text(stmt_, i, text.data(), static_cast<int>(text.size()), SQLITE_TRANSIENT);
     return *this;
   }
   Statement& Bind(int i, int64_t value) {
@@ -52,7 +54,8 @@ class Statement {
   }
   Statement& BindBlob(int i, const std::string& bytes) {
     if (ok()) {
-      rc_ = sqlite3_bind_blob(stmt_, i, bytes.data(), static_cast<int>(bytes.size()), SQLITE_TRANSIENT);
+      rc_ = sqlite3_bind_blob(stmt_, i, bytes.data(), static_cast<int>(bytes.size()),
+                              SQLITE_TRANSIENT);
     }
     return *this;
   }
@@ -123,8 +126,8 @@ Result<std::unique_ptr<SqliteJobStore>> SqliteJobStore::Open(const std::string& 
   sqlite3* db = nullptr;
   if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
       SQLITE_OK) {
-    std::string message = "cannot open job database " + path + ": " +
-                          (db ? sqlite3_errmsg(db) : "out of memory");
+    std::string message =
+        "cannot open job database " + path + ": " + (db ? sqlite3_errmsg(db) : "out of memory");
     sqlite3_close(db);
     return Status::FailedPrecondition(message);
   }
@@ -154,7 +157,8 @@ Result<std::pair<StoredJob, bool>> SqliteJobStore::CreateJob(const StoredJob& jo
     }
     if (!find.ok()) return find.error();
   }
-  Statement insert(db_, "INSERT INTO jobs (job_id, request_id, state, job, request) VALUES (?, ?, ?, ?, ?)");
+  Statement insert(
+      db_, "INSERT INTO jobs (job_id, request_id, state, job, request) VALUES (?, ?, ?, ?, ?)");
   insert.Bind(1, job.job.job_id())
       .Bind(2, job.job.request_id())
       .Bind(3, static_cast<int64_t>(job.job.state()))
@@ -192,7 +196,9 @@ Result<std::optional<StoredJob>> SqliteJobStore::FindByRequestId(std::string_vie
 Status SqliteJobStore::UpdateJob(const v1::Job& job) {
   std::lock_guard<std::mutex> lock(mu_);
   Statement q(db_, "UPDATE jobs SET state = ?, job = ? WHERE job_id = ?");
-  q.Bind(1, static_cast<int64_t>(job.state())).BindBlob(2, job.SerializeAsString()).Bind(3, job.job_id());
+  q.Bind(1, static_cast<int64_t>(job.state()))
+      .BindBlob(2, job.SerializeAsString())
+      .Bind(3, job.job_id());
   q.Step();
   return q.ok() ? Status::Ok() : q.error();
 }
@@ -215,7 +221,8 @@ Result<uint64_t> SqliteJobStore::AddResult(const v1::Job& job, const v1::PointRe
     if (!next.ok()) return next.error();
   }
   {
-    Statement insert(db_, "INSERT INTO results (job_id, point_index, arrival, result) VALUES (?, ?, ?, ?)");
+    Statement insert(
+        db_, "INSERT INTO results (job_id, point_index, arrival, result) VALUES (?, ?, ?, ?)");
     insert.Bind(1, job.job_id())
         .Bind(2, static_cast<int64_t>(result.index()))
         .Bind(3, arrival)
@@ -225,7 +232,9 @@ Result<uint64_t> SqliteJobStore::AddResult(const v1::Job& job, const v1::PointRe
   }
   {
     Statement update(db_, "UPDATE jobs SET state = ?, job = ? WHERE job_id = ?");
-    update.Bind(1, static_cast<int64_t>(job.state())).BindBlob(2, job.SerializeAsString()).Bind(3, job.job_id());
+    update.Bind(1, static_cast<int64_t>(job.state()))
+        .BindBlob(2, job.SerializeAsString())
+        .Bind(3, job.job_id());
     update.Step();
     if (!update.ok()) return update.error();
   }
@@ -293,7 +302,8 @@ Result<JobPage> SqliteJobStore::ListJobs(v1::JobState state, size_t page_size,
                                          std::string_view page_token) {
   int64_t after = 0;
   if (!page_token.empty()) {
-    auto [ptr, ec] = std::from_chars(page_token.data(), page_token.data() + page_token.size(), after);
+    auto [ptr, ec] =
+        std::from_chars(page_token.data(), page_token.data() + page_token.size(), after);
     if (ec != std::errc() || ptr != page_token.data() + page_token.size() || after < 0) {
       return Status::InvalidArgument("page_token", "is not a token returned by ListJobs");
     }
@@ -325,7 +335,8 @@ Result<JobPage> SqliteJobStore::ListJobs(v1::JobState state, size_t page_size,
 Result<std::vector<StoredJob>> SqliteJobStore::UnfinishedJobs() {
   std::lock_guard<std::mutex> lock(mu_);
   Statement q(db_, "SELECT job, request FROM jobs WHERE state IN (?, ?) ORDER BY seq");
-  q.Bind(1, static_cast<int64_t>(v1::JOB_STATE_QUEUED)).Bind(2, static_cast<int64_t>(v1::JOB_STATE_RUNNING));
+  q.Bind(1, static_cast<int64_t>(v1::JOB_STATE_QUEUED))
+      .Bind(2, static_cast<int64_t>(v1::JOB_STATE_RUNNING));
   std::vector<StoredJob> out;
   while (q.Step()) {
     Result<StoredJob> job = ParseJob(q, 0, 1);

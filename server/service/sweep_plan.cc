@@ -51,9 +51,9 @@ grpc::Status SweepPlan::Build(const v1::SweepSpec& spec, std::string_view prefix
       violations.Add(JoinFieldPath(prefix, "scenarios"), "an explicit list excludes axes");
     }
     if (static_cast<uint64_t>(spec.scenarios_size()) > limits.max_sweep_points) {
-      return ResourceExhausted("max_sweep_points",
-                               std::to_string(spec.scenarios_size()) + " points, limit " +
-                                   std::to_string(limits.max_sweep_points));
+      return ResourceExhausted("max_sweep_points", std::to_string(spec.scenarios_size()) +
+                                                       " points, limit " +
+                                                       std::to_string(limits.max_sweep_points));
     }
     p.explicit_.assign(spec.scenarios().begin(), spec.scenarios().end());
     p.size_ = p.explicit_.size();
@@ -62,7 +62,8 @@ grpc::Status SweepPlan::Build(const v1::SweepSpec& spec, std::string_view prefix
     return grpc::Status::OK;
   }
   if (spec.axes_size() == 0) {
-    violations.Add(JoinFieldPath(prefix, "axes"), "a sweep needs axes or an explicit scenarios list");
+    violations.Add(JoinFieldPath(prefix, "axes"),
+                   "a sweep needs axes or an explicit scenarios list");
     return violations.ToStatus();
   }
 
@@ -72,14 +73,14 @@ grpc::Status SweepPlan::Build(const v1::SweepSpec& spec, std::string_view prefix
     Result<std::string> path = convert::CanonicalScenarioPath(axis.field(), where + ".field");
     Axis out;
     if (!path.ok()) {
-      violations.Add(where + ".field", path.status().rule().empty() ? path.status().message()
-                                                                   : path.status().rule());
+      violations.Add(where + ".field",
+                     path.status().rule().empty() ? path.status().message() : path.status().rule());
     } else {
       out.field = *path;
       for (size_t b = 0; b < p.axes_.size(); ++b) {
         if (p.axes_[b].field == out.field) {
-          violations.Add(where + ".field", "repeats " + Indexed(prefix, "axes", b) + " (" +
-                                               out.field + ")");
+          violations.Add(where + ".field",
+                         "repeats " + Indexed(prefix, "axes", b) + " (" + out.field + ")");
         }
       }
     }
@@ -142,10 +143,10 @@ grpc::Status SweepPlan::Build(const v1::SweepSpec& spec, std::string_view prefix
     p.size_ = total;
   }
   if (p.size_ > limits.max_sweep_points) {
-    return ResourceExhausted("max_sweep_points",
-                             "the sweep has " + std::string(p.zip_ ? "" : "at least ") +
-                                 std::to_string(p.size_) + " points, limit " +
-                                 std::to_string(limits.max_sweep_points));
+    return ResourceExhausted("max_sweep_points", "the sweep has " +
+                                                     std::string(p.zip_ ? "" : "at least ") +
+                                                     std::to_string(p.size_) + " points, limit " +
+                                                     std::to_string(limits.max_sweep_points));
   }
   *plan = std::move(p);
   return grpc::Status::OK;
@@ -160,7 +161,8 @@ SweepPlan SweepPlan::Single(const v1::Scenario& scenario, std::string_view prefi
   return p;
 }
 
-v1::Scenario SweepPlan::PointScenario(uint64_t index, std::vector<v1::AxisValue>* parameters) const {
+v1::Scenario SweepPlan::PointScenario(uint64_t index,
+                                      std::vector<v1::AxisValue>* parameters) const {
   if (parameters != nullptr) parameters->clear();
   if (!explicit_.empty()) return explicit_.at(static_cast<size_t>(index));
   v1::Scenario scenario = base_;
@@ -211,7 +213,8 @@ grpc::Status SweepPlan::ValidatePoints(const ServiceLimits& limits, size_t max_v
           on_axis = true;
           violations.Add(Indexed(prefix_, "axes", a),
                          "value " + FormatNumber(parameters[a].value()) + " (point " +
-                             std::to_string(i) + "): " + (s.rule().empty() ? s.message() : s.rule()));
+                             std::to_string(i) +
+                             "): " + (s.rule().empty() ? s.message() : s.rule()));
         }
       }
       if (!on_axis) {

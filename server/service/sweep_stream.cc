@@ -53,9 +53,8 @@ class SweepCall : public std::enable_shared_from_this<SweepCall> {
     std::iota(items.begin(), items.end(), uint64_t{0});
     auto self = shared_from_this();
     window_ = TaskWindow::Create(
-        env_.pool, std::move(items), 2 * env_.pool->size(),
-        [self](uint64_t i) { self->RunOne(i); }, [self](bool) { self->Finish(); },
-        [self] { return self->MayStart(); });
+        env_.pool, std::move(items), 2 * env_.pool->size(), [self](uint64_t i) { self->RunOne(i); },
+        [self](bool) { self->Finish(); }, [self] { return self->MayStart(); });
     window_->Pump();
   }
 
@@ -76,11 +75,11 @@ class SweepCall : public std::enable_shared_from_this<SweepCall> {
   void RunOne(uint64_t index) {
     if (outlet_->cancelled()) return window_->Stop();
     v1::SweepResponse response;
-    grpc::Status s = RunPoint(plan_, index, options_, outlet_->cancel_flag(), response.mutable_point());
+    grpc::Status s =
+        RunPoint(plan_, index, options_, outlet_->cancel_flag(), response.mutable_point());
     if (s.ok() && options_.history) {
-      const uint64_t total =
-          samples_sent_.fetch_add(response.point().history().samples().count()) +
-          response.point().history().samples().count();
+      const uint64_t total = samples_sent_.fetch_add(response.point().history().samples().count()) +
+                             response.point().history().samples().count();
       if (total > env_.limits.max_samples_per_call) {
         s = ResourceExhausted("max_samples_per_call",
                               "the sweep's histories exceed " +
@@ -134,11 +133,11 @@ class SweepCall : public std::enable_shared_from_this<SweepCall> {
 }  // namespace
 
 grpc::ServerWriteReactor<v1::SweepResponse>* StartRunSweep(grpc::CallbackServerContext* /*context*/,
-                                                          const v1::SweepRequest& request,
-                                                          const ServiceEnvironment& env) {
+                                                           const v1::SweepRequest& request,
+                                                           const ServiceEnvironment& env) {
   auto record = std::make_shared<CallRecord>("RunSweep", 0);
-  Outlet::Endpoints ends = Outlet::Create(
-      env.stream_queue_messages, env.writer, [record](const grpc::Status& s) { record->Done(s); });
+  Outlet::Endpoints ends = Outlet::Create(env.stream_queue_messages, env.writer,
+                                          [record](const grpc::Status& s) { record->Done(s); });
   SweepPlan plan;
   if (grpc::Status s = SweepPlan::Build(request.sweep(), "sweep", env.limits, &plan); !s.ok()) {
     ends.outlet->Close(s);

@@ -20,7 +20,7 @@
 namespace swingplate::service {
 
 grpc::ServerWriteReactor<v1::SweepResponse>* StartRunSweep(grpc::CallbackServerContext* context,
-                                                          const v1::SweepRequest& request,
-                                                          const ServiceEnvironment& env);
+                                                           const v1::SweepRequest& request,
+                                                           const ServiceEnvironment& env);
 
 }  // namespace swingplate::service

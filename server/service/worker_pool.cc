@@ -1,8 +1,8 @@
 #include "service/worker_pool.h"
 
-#include "service/cpu_budget.h"
-
 #include <utility>
+
+#include "service/cpu_budget.h"
 
 namespace swingplate::service {
 

@@ -47,7 +47,9 @@ constexpr std::array<ChannelInfo, kNumChannels> kChannels = {{
 
 }  // namespace
 
-const ChannelInfo& GetChannelInfo(int channel) { return kChannels.at(static_cast<size_t>(channel)); }
+const ChannelInfo& GetChannelInfo(int channel) {
+  return kChannels.at(static_cast<size_t>(channel));
+}
 
 std::optional<int> FindChannel(std::string_view name) {
   for (int i = 0; i < kNumChannels; ++i) {

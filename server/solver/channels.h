@@ -20,18 +20,44 @@ namespace swingplate {
 
 enum Channel : int {
   kTime = 0,
-  kPhi1, kL1, kPhi7,                 // q
-  kPhi1Dot, kL1Dot, kPhi7Dot,        // qdot
-  kPhi1DDot, kL1DDot, kPhi7DDot,     // qddot
-  kPhi3, kPhi5,                      // link angles (eqs 1, 3)
-  kS1, kS2, kS3,                     // member deformations s_k = L_k - l_k
-  kN1, kN2, kN3, kN4, kN5, kN6,      // hinge force components
-  kT1, kT2, kT3, kT4, kT5, kT6,
-  kM1, kM2, kM3, kM4, kM5, kM6,      // friction torques (eq 11)
-  kKineticEnergy, kPotentialEnergy,  // T, V
-  kFrictionWork, kDampingWork,       // dissipated since t = 0 (>= 0)
-  kEnergyBalance,                    // T + V + W_friction + W_damping
-  kFrictionIterations,               // iterations of this sample's friction solve
+  kPhi1,
+  kL1,
+  kPhi7,  // q
+  kPhi1Dot,
+  kL1Dot,
+  kPhi7Dot,  // qdot
+  kPhi1DDot,
+  kL1DDot,
+  kPhi7DDot,  // qddot
+  kPhi3,
+  kPhi5,  // link angles (eqs 1, 3)
+  kS1,
+  kS2,
+  kS3,  // member deformations s_k = L_k - l_k
+  kN1,
+  kN2,
+  kN3,
+  kN4,
+  kN5,
+  kN6,  // hinge force components
+  kT1,
+  kT2,
+  kT3,
+  kT4,
+  kT5,
+  kT6,
+  kM1,
+  kM2,
+  kM3,
+  kM4,
+  kM5,
+  kM6,  // friction torques (eq 11)
+  kKineticEnergy,
+  kPotentialEnergy,  // T, V
+  kFrictionWork,
+  kDampingWork,         // dissipated since t = 0 (>= 0)
+  kEnergyBalance,       // T + V + W_friction + W_damping
+  kFrictionIterations,  // iterations of this sample's friction solve
   kNumChannels
 };
 

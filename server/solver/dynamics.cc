@@ -8,7 +8,9 @@ namespace {
 inline double Cross(const Vector2& a, const Vector2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 // Moment of inertia of link k about its ground hinge.
-inline double HingeInertia(const LinkParameters& l) { return l.inertia + l.mass * l.com_distance * l.com_distance; }
+inline double HingeInertia(const LinkParameters& l) {
+  return l.inertia + l.mass * l.com_distance * l.com_distance;
+}
 
 }  // namespace
 
@@ -66,13 +68,15 @@ Eigen::Vector3d GeneralizedForces(const Parameters& p, const Kinematics& k) {
   // Plate: J_S4^T (m4 g ex - m4 a_bias).
   const double fx = p.plate_mass * (p.gravity - k.plate_com_acc_bias.x());
   const double fy = -p.plate_mass * k.plate_com_acc_bias.y();
-  double f0 = j(0, 0) * fx + j(1, 0) * fy, f1 = j(0, 1) * fx + j(1, 1) * fy, f2 = j(0, 2) * fx + j(1, 2) * fy;
+  double f0 = j(0, 0) * fx + j(1, 0) * fy, f1 = j(0, 1) * fx + j(1, 1) * fy,
+         f2 = j(0, 2) * fx + j(1, 2) * fy;
   for (int i = 0; i < 3; ++i) {
     const LinkParameters& l = p.links[static_cast<size_t>(i)];
     const LinkKinematics& lk = k.links[static_cast<size_t>(i)];
     // Link turning about its ground hinge: inertia term, gravity moment
     // -m g d sin(phi) (sin phi = u.y), and the member force (eq 12) along dL.
-    const double moment = -HingeInertia(l) * lk.angle_acc_bias - l.mass * p.gravity * l.com_distance * lk.u.y();
+    const double moment =
+        -HingeInertia(l) * lk.angle_acc_bias - l.mass * p.gravity * l.com_distance * lk.u.y();
     const double n = l.stiffness * (lk.length - l.length) + l.viscosity * lk.length_rate;
     f0 += moment * lk.d_angle[0] - n * lk.d_length[0];
     f1 += moment * lk.d_angle[1] - n * lk.d_length[1];
@@ -133,8 +137,10 @@ void LagrangeLoads(const Parameters& p, const Kinematics& k, AffineLoads* out) {
     const double phidd = phidd0[i] + lk.angle_acc_bias;
     const double t0 = (io * phidd + l.mass * p.gravity * l.com_distance * lk.u.y()) * inv_l;
     const double centripetal = lk.angle_rate * lk.angle_rate;
-    const double fg0x = md * (phidd * lk.w.x() - centripetal * lk.u.x()) - n * lk.u.x() - t0 * lk.w.x() - l.mass * p.gravity;
-    const double fg0y = md * (phidd * lk.w.y() - centripetal * lk.u.y()) - n * lk.u.y() - t0 * lk.w.y();
+    const double fg0x = md * (phidd * lk.w.x() - centripetal * lk.u.x()) - n * lk.u.x() -
+                        t0 * lk.w.x() - l.mass * p.gravity;
+    const double fg0y =
+        md * (phidd * lk.w.y() - centripetal * lk.u.y()) - n * lk.u.y() - t0 * lk.w.y();
     out->force0.segment<4>(4 * i) = Eigen::Vector4d(fg0y, fg0x, n, t0);
     const Eigen::Vector4d plate_part = coef * p_plate[i];
     for (int m = 0; m < 3; ++m) {
@@ -149,7 +155,8 @@ void LagrangeLoads(const Parameters& p, const Kinematics& k, AffineLoads* out) {
 void NewtonEulerLoads(const Parameters& p, const Kinematics& k, AffineLoads* out) {
   // Unknowns z = (qddot(3), T2, T4, T6, Fg1x, Fg1y, Fg2x, Fg2y, Fg3x, Fg3y).
   Eigen::Matrix<double, 12, 12> a = Eigen::Matrix<double, 12, 12>::Zero();
-  Eigen::Matrix<double, 12, 7> b = Eigen::Matrix<double, 12, 7>::Zero();  // col 0: constant, 1..6: per M_j
+  Eigen::Matrix<double, 12, 7> b =
+      Eigen::Matrix<double, 12, 7>::Zero();  // col 0: constant, 1..6: per M_j
   const Eigen::Vector3d n = MemberForces(p, k);
   for (int i = 0; i < 3; ++i) {
     const LinkParameters& l = p.links[static_cast<size_t>(i)];
@@ -178,7 +185,8 @@ void NewtonEulerLoads(const Parameters& p, const Kinematics& k, AffineLoads* out
   const int row = 9;
   for (int c = 0; c < 2; ++c) {
     a.block<1, 3>(row + c, 0) = p.plate_mass * k.plate_com_jacobian.row(c);
-    b(row + c, 0) = (c == 0 ? p.plate_mass * p.gravity : 0.0) - p.plate_mass * k.plate_com_acc_bias[c];
+    b(row + c, 0) =
+        (c == 0 ? p.plate_mass * p.gravity : 0.0) - p.plate_mass * k.plate_com_acc_bias[c];
   }
   a(row + 2, 2) = p.plate_inertia;
   for (int i = 0; i < 3; ++i) {
@@ -209,7 +217,8 @@ void NewtonEulerLoads(const Parameters& p, const Kinematics& k, AffineLoads* out
 }
 
 double KineticEnergy(const Parameters& p, const Kinematics& k, const Eigen::Vector3d& qdot) {
-  double t = 0.5 * p.plate_mass * k.plate_com_velocity.squaredNorm() + 0.5 * p.plate_inertia * qdot[2] * qdot[2];
+  double t = 0.5 * p.plate_mass * k.plate_com_velocity.squaredNorm() +
+             0.5 * p.plate_inertia * qdot[2] * qdot[2];
   for (int i = 0; i < 3; ++i) {
     const double w = k.links[static_cast<size_t>(i)].angle_rate;
     t += 0.5 * HingeInertia(p.links[static_cast<size_t>(i)]) * w * w;
@@ -228,7 +237,9 @@ double PotentialEnergy(const Parameters& p, const Kinematics& k) {
   return v;
 }
 
-double FrictionPower(const Kinematics& k, const Vector6& torques) { return torques.dot(k.theta_rate); }
+double FrictionPower(const Kinematics& k, const Vector6& torques) {
+  return torques.dot(k.theta_rate);
+}
 
 double DampingPower(const Parameters& p, const Kinematics& k) {
   double w = 0.0;

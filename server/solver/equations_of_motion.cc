@@ -9,7 +9,8 @@ EquationsOfMotion::EquationsOfMotion(const Parameters& p, const SolverOptions& o
     : params_(p),
       formulation_(options.formulation),
       law_(FrictionLaw::FromParameters(p)),
-      solver_(law_, options.friction_method, options.friction_tolerance, options.friction_max_iterations) {
+      solver_(law_, options.friction_method, options.friction_tolerance,
+              options.friction_max_iterations) {
   previous_magnitudes_ = law_.torque;  // the paper's M[0] = M_j0
   // Stages sit at fixed offsets only with a fixed step.
   predict_ = options.integrator == IntegratorKind::kRungeKutta4;
@@ -19,10 +20,14 @@ Vector6 EquationsOfMotion::PredictedMagnitudes() const {
   if (!predict_ || stage_ >= kStageSlots) return previous_magnitudes_;
   const Vector6* d = change_[stage_];
   switch (changes_known_[stage_]) {
-    case 0: return previous_magnitudes_;
-    case 1: return previous_magnitudes_ + d[0];
-    case 2: return previous_magnitudes_ + 2.0 * d[0] - d[1];
-    default: return previous_magnitudes_ + 3.0 * (d[0] - d[1]) + d[2];
+    case 0:
+      return previous_magnitudes_;
+    case 1:
+      return previous_magnitudes_ + d[0];
+    case 2:
+      return previous_magnitudes_ + 2.0 * d[0] - d[1];
+    default:
+      return previous_magnitudes_ + 3.0 * (d[0] - d[1]) + d[2];
   }
 }
 
@@ -37,7 +42,8 @@ void EquationsOfMotion::RecordMagnitudes(const Vector6& magnitudes) {
   previous_magnitudes_ = magnitudes;
 }
 
-FrictionOutcome EquationsOfMotion::Evaluate(const State& y, State* dydt, bool compute_angles, bool step_end) {
+FrictionOutcome EquationsOfMotion::Evaluate(const State& y, State* dydt, bool compute_angles,
+                                            bool step_end) {
   const Eigen::Vector3d q = y.head<3>();
   const Eigen::Vector3d qdot = y.segment<3>(3);
   AngleTrig trig;
@@ -84,7 +90,8 @@ FrictionOutcome EquationsOfMotion::Evaluate(const State& y, State* dydt, bool co
   return FrictionOutcome::kConverged;
 }
 
-void FillSample(const Parameters& p, double t, const State& y, const Evaluation& e, SampleValues* out) {
+void FillSample(const Parameters& p, double t, const State& y, const Evaluation& e,
+                SampleValues* out) {
   SampleValues& s = *out;
   const Kinematics& k = e.kinematics;
   s[kTime] = t;
@@ -95,7 +102,8 @@ void FillSample(const Parameters& p, double t, const State& y, const Evaluation&
   }
   s[kPhi3] = k.links[1].angle;
   s[kPhi5] = k.links[2].angle;
-  for (int i = 0; i < 3; ++i) s[kS1 + i] = k.links[static_cast<size_t>(i)].length - p.links[static_cast<size_t>(i)].length;
+  for (int i = 0; i < 3; ++i)
+    s[kS1 + i] = k.links[static_cast<size_t>(i)].length - p.links[static_cast<size_t>(i)].length;
   for (int j = 0; j < 6; ++j) {
     s[kN1 + j] = e.friction.forces[ForceIndexN(j + 1)];
     s[kT1 + j] = e.friction.forces[ForceIndexT(j + 1)];

@@ -106,6 +106,7 @@ class EquationsOfMotion {
 };
 
 // Fills a sample from the state and the evaluation at that state.
-void FillSample(const Parameters& p, double t, const State& y, const Evaluation& e, SampleValues* out);
+void FillSample(const Parameters& p, double t, const State& y, const Evaluation& e,
+                SampleValues* out);
 
 }  // namespace swingplate

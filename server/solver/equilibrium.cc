@@ -1,8 +1,7 @@
 #include "solver/equilibrium.h"
 
-#include <cmath>
-
 #include <Eigen/LU>
+#include <cmath>
 #include <unsupported/Eigen/AutoDiff>
 
 namespace swingplate {
@@ -12,7 +11,8 @@ namespace {
 // Jacobian is exact (AutoDiff) and the residual is evaluated in plain double.
 // Same formulas as kinematics.cc / dynamics.cc restricted to qdot = 0.
 template <typename S>
-Eigen::Matrix<S, 3, 1> StaticForces(const Parameters& p, double phi1, const S& l1, const S& phi7, const S& force) {
+Eigen::Matrix<S, 3, 1> StaticForces(const Parameters& p, double phi1, const S& l1, const S& phi7,
+                                    const S& force) {
   using std::cos;
   using std::sin;
   using std::sqrt;
@@ -37,7 +37,8 @@ Eigen::Matrix<S, 3, 1> StaticForces(const Parameters& p, double phi1, const S& l
     const V2 w(-u.y(), u.x());
     // dr/dq columns: L1 w1, u1, -a n.
     const Eigen::Matrix<S, 3, 1> d_length(l1 * u.dot(w1), u.dot(u1), -a * u.dot(n));
-    const Eigen::Matrix<S, 3, 1> d_angle = Eigen::Matrix<S, 3, 1>(l1 * w.dot(w1), w.dot(u1), -a * w.dot(n)) / length;
+    const Eigen::Matrix<S, 3, 1> d_angle =
+        Eigen::Matrix<S, 3, 1>(l1 * w.dot(w1), w.dot(u1), -a * w.dot(n)) / length;
     const S member = lk.stiffness * (length - lk.length);
     q += (-lk.mass * p.gravity * lk.com_distance) * u.y() * d_angle - member * d_length;
   }
@@ -52,7 +53,8 @@ Eigen::Matrix<S, 3, 1> StaticForces(const Parameters& p, double phi1, const S& l
 
 }  // namespace
 
-Eigen::Vector3d StaticGeneralizedForces(const Parameters& p, const Eigen::Vector3d& q, double force) {
+Eigen::Vector3d StaticGeneralizedForces(const Parameters& p, const Eigen::Vector3d& q,
+                                        double force) {
   return StaticForces<double>(p, q[0], q[1], q[2], force);
 }
 
@@ -64,7 +66,8 @@ Result<StaticEquilibrium> SolveStaticEquilibrium(const Parameters& p, double phi
   double c_sum = 0.0;
   for (const LinkParameters& l : p.links) c_sum += l.stiffness;
   // Start: rigid-pendulum balance F = W tan(phi1), members sharing the load.
-  Eigen::Vector3d z(p.links[0].length + weight / (std::cos(phi1) * c_sum), 0.0, weight * std::tan(phi1));
+  Eigen::Vector3d z(p.links[0].length + weight / (std::cos(phi1) * c_sum), 0.0,
+                    weight * std::tan(phi1));
   StaticEquilibrium eq;
   for (int it = 1; it <= 50; ++it) {
     const AD l1(z[0], 3, 0), phi7(z[1], 3, 1), force(z[2], 3, 2);
@@ -76,7 +79,8 @@ Result<StaticEquilibrium> SolveStaticEquilibrium(const Parameters& p, double phi
       jac.row(i) = r[i].derivatives().transpose();
     }
     const Eigen::Vector3d step = jac.fullPivLu().solve(-value);
-    if (!step.allFinite()) return Status::FailedPrecondition("static equilibrium: singular Jacobian");
+    if (!step.allFinite())
+      return Status::FailedPrecondition("static equilibrium: singular Jacobian");
     z += step;
     eq.iterations = it;
     // Converged when the update is at the level of round-off (a few ulp).
@@ -84,15 +88,20 @@ Result<StaticEquilibrium> SolveStaticEquilibrium(const Parameters& p, double phi
         std::abs(step[2]) <= 1e-12 * weight) {
       break;
     }
-    if (it == 50) return Status::FailedPrecondition("static equilibrium: Newton did not converge in 50 iterations");
+    if (it == 50)
+      return Status::FailedPrecondition(
+          "static equilibrium: Newton did not converge in 50 iterations");
   }
   eq.l1 = z[0];
   eq.phi7 = z[1];
   eq.force = z[2];
-  eq.residual = StaticGeneralizedForces(p, Eigen::Vector3d(phi1, z[0], z[1]), z[2]).cwiseAbs().maxCoeff();
-  if (!(eq.l1 > 0.5 * p.links[0].length && eq.l1 < 1.5 * p.links[0].length) || std::abs(eq.phi7) > 1.0)
-    return Status::FailedPrecondition("static equilibrium: no physical solution (L1 = " + std::to_string(eq.l1) +
-                                      " m, phi7 = " + std::to_string(eq.phi7) + " rad)");
+  eq.residual =
+      StaticGeneralizedForces(p, Eigen::Vector3d(phi1, z[0], z[1]), z[2]).cwiseAbs().maxCoeff();
+  if (!(eq.l1 > 0.5 * p.links[0].length && eq.l1 < 1.5 * p.links[0].length) ||
+      std::abs(eq.phi7) > 1.0)
+    return Status::FailedPrecondition(
+        "static equilibrium: no physical solution (L1 = " + std::to_string(eq.l1) +
+        " m, phi7 = " + std::to_string(eq.phi7) + " rad)");
   return eq;
 }
 

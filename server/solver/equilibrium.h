@@ -16,9 +16,9 @@
 namespace swingplate {
 
 struct StaticEquilibrium {
-  double l1 = 0.0;      // L1 [m]
-  double phi7 = 0.0;    // [rad]
-  double force = 0.0;   // F [N]
+  double l1 = 0.0;        // L1 [m]
+  double phi7 = 0.0;      // [rad]
+  double force = 0.0;     // F [N]
   double residual = 0.0;  // max |Q_i| at the solution [N, N m]
   int iterations = 0;
 };
@@ -27,6 +27,7 @@ struct StaticEquilibrium {
 Result<StaticEquilibrium> SolveStaticEquilibrium(const Parameters& p, double phi1);
 
 // Q(q) + F * dy_S4/dq for the given state (used by tests to check residuals).
-Eigen::Vector3d StaticGeneralizedForces(const Parameters& p, const Eigen::Vector3d& q, double force);
+Eigen::Vector3d StaticGeneralizedForces(const Parameters& p, const Eigen::Vector3d& q,
+                                        double force);
 
 }  // namespace swingplate

@@ -1,9 +1,8 @@
 #include "solver/friction.h"
 
+#include <Eigen/LU>
 #include <cmath>
 #include <limits>
-
-#include <Eigen/LU>
 
 namespace swingplate {
 
@@ -22,7 +21,8 @@ Vector6 FrictionSigns(const Vector6& theta_rate) {
   return s;
 }
 
-Vector6 FrictionSolver::Map(const AffineLoads& loads, const Vector6& signs, const Vector6& torques) const {
+Vector6 FrictionSolver::Map(const AffineLoads& loads, const Vector6& signs,
+                            const Vector6& torques) const {
   Vector12 f = loads.force0;
   f.noalias() += loads.force_gain * torques;
   const Vector12 squares = f.cwiseAbs2();
@@ -36,15 +36,18 @@ double FrictionSolver::ContractionBound(const AffineLoads& loads, const Vector6&
   // Row sums of |G| as column sums (contiguous, vectorized); one square root
   // of the largest square instead of six.
   const auto& g = loads.force_gain;
-  const Vector12 row_sums = (g.col(0).cwiseAbs() + g.col(1).cwiseAbs()) + (g.col(2).cwiseAbs() + g.col(3).cwiseAbs()) +
+  const Vector12 row_sums = (g.col(0).cwiseAbs() + g.col(1).cwiseAbs()) +
+                            (g.col(2).cwiseAbs() + g.col(3).cwiseAbs()) +
                             (g.col(4).cwiseAbs() + g.col(5).cwiseAbs());
   const Vector12 squares = row_sums.cwiseAbs2();
-  const Vector6 pair_squares = Eigen::Map<const Eigen::Matrix<double, 2, 6>>(squares.data()).colwise().sum().transpose();
+  const Vector6 pair_squares =
+      Eigen::Map<const Eigen::Matrix<double, 2, 6>>(squares.data()).colwise().sum().transpose();
   const Vector6 weight = signs.cwiseAbs().cwiseProduct(law_.radius);
   return std::sqrt((weight.cwiseAbs2().cwiseProduct(pair_squares)).maxCoeff());
 }
 
-Eigen::Matrix<double, 6, 6> FrictionSolver::MapJacobian(const AffineLoads& loads, const Vector6& signs,
+Eigen::Matrix<double, 6, 6> FrictionSolver::MapJacobian(const AffineLoads& loads,
+                                                        const Vector6& signs,
                                                         const Vector12& forces) const {
   Eigen::Matrix<double, 6, 6> d;
   for (int j = 0; j < 6; ++j) {
@@ -82,12 +85,13 @@ void FrictionSolver::Solve(const AffineLoads& loads, const Vector6& signs, const
   }
 }
 
-void FrictionSolver::SolveFixedPoint(const AffineLoads& loads, const Vector6& signs, bool with_forces,
-                                     FrictionSolution* out) const {
+void FrictionSolver::SolveFixedPoint(const AffineLoads& loads, const Vector6& signs,
+                                     bool with_forces, FrictionSolution* out) const {
   const double kappa = out->contraction_bound;
   // Largest correction that still proves the error of the new iterate <= tol.
-  const double accept = kappa < 1.0 ? std::max(tolerance_, tolerance_ * (1.0 - kappa) / std::max(kappa, 1e-300))
-                                    : tolerance_;
+  const double accept =
+      kappa < 1.0 ? std::max(tolerance_, tolerance_ * (1.0 - kappa) / std::max(kappa, 1e-300))
+                  : tolerance_;
   const double round_off = 8.0 * std::numeric_limits<double>::epsilon();
   const Vector6 scale = signs.cwiseProduct(law_.radius);
   const Vector6 offset = signs.cwiseProduct(law_.torque);
@@ -106,7 +110,11 @@ void FrictionSolver::SolveFixedPoint(const AffineLoads& loads, const Vector6& si
     f += f01 + f23;
     // |F_j|^2 = N_j^2 + T_j^2 for the interleaved (N_j, T_j) pairs.
     const Vector12 squares = f.cwiseAbs2();
-    const Vector6 magnitude = Eigen::Map<const Eigen::Matrix<double, 2, 6>>(squares.data()).colwise().sum().transpose().cwiseSqrt();
+    const Vector6 magnitude = Eigen::Map<const Eigen::Matrix<double, 2, 6>>(squares.data())
+                                  .colwise()
+                                  .sum()
+                                  .transpose()
+                                  .cwiseSqrt();
     const Vector6 next = scale.cwiseProduct(magnitude) + offset;  // eq 11
     const double change = (next - m).cwiseAbs().maxCoeff();
     m = next;
@@ -137,13 +145,16 @@ void FrictionSolver::SolveFixedPoint(const AffineLoads& loads, const Vector6& si
   out->outcome = FrictionOutcome::kNotConverged;
 }
 
-void FrictionSolver::SolveNewton(const AffineLoads& loads, const Vector6& signs, FrictionSolution* out) const {
+void FrictionSolver::SolveNewton(const AffineLoads& loads, const Vector6& signs,
+                                 FrictionSolution* out) const {
   Vector6 m = out->torques;
   for (int it = 1; it <= max_iterations_; ++it) {
     const Vector12 forces = loads.force0 + loads.force_gain * m;
     Vector6 f;
     for (int j = 0; j < 6; ++j)
-      f[j] = signs[j] * (law_.radius[j] * std::sqrt(forces[2 * j] * forces[2 * j] + forces[2 * j + 1] * forces[2 * j + 1]) + law_.torque[j]);
+      f[j] = signs[j] * (law_.radius[j] * std::sqrt(forces[2 * j] * forces[2 * j] +
+                                                    forces[2 * j + 1] * forces[2 * j + 1]) +
+                         law_.torque[j]);
     const Eigen::Matrix<double, 6, 6> jac =
         Eigen::Matrix<double, 6, 6>::Identity() - MapJacobian(loads, signs, forces);
     const Vector6 step = jac.partialPivLu().solve(f - m);  // R(M) = M - f(M); jac * dM = -R
@@ -154,7 +165,8 @@ void FrictionSolver::SolveNewton(const AffineLoads& loads, const Vector6& signs,
     if (!std::isfinite(change)) break;
     // Newton's step is the error estimate; a tolerance below round-off of the
     // torques themselves cannot be met, so that is accepted too.
-    if (change <= std::max(tolerance_, 8.0 * std::numeric_limits<double>::epsilon() * m.cwiseAbs().maxCoeff())) {
+    if (change <= std::max(tolerance_, 8.0 * std::numeric_limits<double>::epsilon() *
+                                           m.cwiseAbs().maxCoeff())) {
       out->torques = m;
       out->forces = loads.force0 + loads.force_gain * m;
       out->outcome = FrictionOutcome::kConverged;

@@ -9,8 +9,8 @@
 //   * Newton on R(M) = M - f(M) with the exact Jacobian I - df/dM.
 // Locking diagnosis (MODEL.md "Friction"): the map f is a contraction in the
 // max norm with constant kappa = max_j r_j |s_j| |(sum_l |G_Nj,l|, sum_l |G_Tj,l|)|_2
-// (an upper bound of its Lipschitz constant). kappa < 1 proves a unique solution. Otherwise a converged solution
-// with det(I - df/dM) <= 0 proves there is a second one (several solutions), and
+// (an upper bound of its Lipschitz constant). kappa < 1 proves a unique solution. Otherwise a
+// converged solution with det(I - df/dM) <= 0 proves there is a second one (several solutions), and
 // an iteration that fails with kappa >= 1 is reported as locking (no solution);
 // failure with kappa < 1 is non-convergence.
 //
@@ -26,11 +26,11 @@ namespace swingplate {
 enum class FrictionOutcome { kConverged, kNotConverged, kLocking };
 
 struct FrictionSolution {
-  Vector6 torques = Vector6::Zero();  // M_j [N m], signed as eq 11
-  Vector12 forces = Vector12::Zero(); // N_j, T_j at the solution (NaN unless requested, see Solve)
+  Vector6 torques = Vector6::Zero();   // M_j [N m], signed as eq 11
+  Vector12 forces = Vector12::Zero();  // N_j, T_j at the solution (NaN unless requested, see Solve)
   int iterations = 0;
-  double last_correction = 0.0;       // max |M change| of the last iteration
-  double contraction_bound = 0.0;     // kappa
+  double last_correction = 0.0;    // max |M change| of the last iteration
+  double contraction_bound = 0.0;  // kappa
   FrictionOutcome outcome = FrictionOutcome::kConverged;
 };
 
@@ -53,18 +53,20 @@ class FrictionSolver {
   // converged fixed-point solution leaves `forces` NaN: the intermediate
   // Runge-Kutta stages need only the torques, and the final 12x6 product
   // was a twentieth of their cost.
-  void Solve(const AffineLoads& loads, const Vector6& signs, const Vector6& start, FrictionSolution* out,
-             bool with_forces = true) const;
+  void Solve(const AffineLoads& loads, const Vector6& signs, const Vector6& start,
+             FrictionSolution* out, bool with_forces = true) const;
 
   // f(M): the right-hand side of eq 11 for given torques.
   Vector6 Map(const AffineLoads& loads, const Vector6& signs, const Vector6& torques) const;
 
  private:
   double ContractionBound(const AffineLoads& loads, const Vector6& signs) const;
-  void SolveFixedPoint(const AffineLoads& loads, const Vector6& signs, bool with_forces, FrictionSolution* out) const;
+  void SolveFixedPoint(const AffineLoads& loads, const Vector6& signs, bool with_forces,
+                       FrictionSolution* out) const;
   void SolveNewton(const AffineLoads& loads, const Vector6& signs, FrictionSolution* out) const;
   // df/dM at M (6x6).
-  Eigen::Matrix<double, 6, 6> MapJacobian(const AffineLoads& loads, const Vector6& signs, const Vector12& forces) const;
+  Eigen::Matrix<double, 6, 6> MapJacobian(const AffineLoads& loads, const Vector6& signs,
+                                          const Vector12& forces) const;
 
   FrictionLaw law_;
   FrictionMethod method_;

@@ -37,8 +37,8 @@ bool RungeKutta4Step(F& f, double h, const State& y0, const State& k1, State* y1
 // Returns false if an evaluation failed; otherwise `error_norm` is the scaled
 // RMS error estimate of the mechanical states (accept if <= 1).
 template <typename F>
-bool DormandPrinceStep(F& f, double h, const State& y0, const State& k1, double rtol, double atol, State* y1,
-                       State* k_end, double* error_norm) {
+bool DormandPrinceStep(F& f, double h, const State& y0, const State& k1, double rtol, double atol,
+                       State* y1, State* k_end, double* error_norm) {
   State k2, k3, k4, k5, k6, tmp;
   tmp = y0 + h * (1.0 / 5.0) * k1;
   if (!f(tmp, &k2, false)) return false;
@@ -49,11 +49,11 @@ bool DormandPrinceStep(F& f, double h, const State& y0, const State& k1, double 
   tmp = y0 + h * ((19372.0 / 6561.0) * k1 - (25360.0 / 2187.0) * k2 + (64448.0 / 6561.0) * k3 -
                   (212.0 / 729.0) * k4);
   if (!f(tmp, &k5, false)) return false;
-  tmp = y0 + h * ((9017.0 / 3168.0) * k1 - (355.0 / 33.0) * k2 + (46732.0 / 5247.0) * k3 + (49.0 / 176.0) * k4 -
-                  (5103.0 / 18656.0) * k5);
+  tmp = y0 + h * ((9017.0 / 3168.0) * k1 - (355.0 / 33.0) * k2 + (46732.0 / 5247.0) * k3 +
+                  (49.0 / 176.0) * k4 - (5103.0 / 18656.0) * k5);
   if (!f(tmp, &k6, false)) return false;
-  *y1 = y0 + h * ((35.0 / 384.0) * k1 + (500.0 / 1113.0) * k3 + (125.0 / 192.0) * k4 - (2187.0 / 6784.0) * k5 +
-                  (11.0 / 84.0) * k6);
+  *y1 = y0 + h * ((35.0 / 384.0) * k1 + (500.0 / 1113.0) * k3 + (125.0 / 192.0) * k4 -
+                  (2187.0 / 6784.0) * k5 + (11.0 / 84.0) * k6);
   if (!f(*y1, k_end, true)) return false;
   const State err = h * ((71.0 / 57600.0) * k1 - (71.0 / 16695.0) * k3 + (71.0 / 1920.0) * k4 -
                          (17253.0 / 339200.0) * k5 + (22.0 / 525.0) * k6 - (1.0 / 40.0) * (*k_end));

@@ -5,9 +5,12 @@
 namespace swingplate {
 Vector2 GroundHinge(const Parameters& p, int link) {
   switch (link) {
-    case 0: return Vector2(0.0, 0.0);
-    case 1: return Vector2(0.0, p.b1);
-    default: return Vector2(0.0, p.b1 + p.b2);
+    case 0:
+      return Vector2(0.0, 0.0);
+    case 1:
+      return Vector2(0.0, p.b1);
+    default:
+      return Vector2(0.0, p.b1 + p.b2);
   }
 }
 
@@ -21,7 +24,8 @@ namespace {
 // omitted terms are below 1e-18 (relative to 1).
 inline void SmallAngleTrig(double d, double* cos_minus_one, double* sine) {
   const double d2 = d * d;
-  *cos_minus_one = -d2 * (0.5 - d2 * (1.0 / 24 - d2 * (1.0 / 720 - d2 * (1.0 / 40320 - d2 * (1.0 / 3628800)))));
+  *cos_minus_one =
+      -d2 * (0.5 - d2 * (1.0 / 24 - d2 * (1.0 / 720 - d2 * (1.0 / 40320 - d2 * (1.0 / 3628800)))));
   *sine = d * (1.0 - d2 * (1.0 / 6 - d2 * (1.0 / 120 - d2 * (1.0 / 5040 - d2 * (1.0 / 362880)))));
 }
 

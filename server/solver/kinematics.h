@@ -16,9 +16,8 @@
 // Thread safety: pure functions of their arguments.
 #pragma once
 
-#include <array>
-
 #include <Eigen/Core>
+#include <array>
 
 #include "solver/parameters.h"
 
@@ -30,28 +29,28 @@ using RowVector3 = Eigen::Matrix<double, 1, 3>;
 using Matrix23 = Eigen::Matrix<double, 2, 3>;
 
 struct LinkKinematics {
-  Vector2 u;            // unit vector ground hinge -> plate hinge
-  Vector2 w;            // u rotated +90 degrees
-  double length = 0;    // L_k = l_k + s_k
-  double inverse_length = 0;  // 1 / L_k (one division per link, reused by the dynamics)
-  double angle = 0;     // phi_k (phi1, phi3, phi5)
-  double length_rate = 0;   // Ldot_k = sdot_k
-  double angle_rate = 0;    // phidot_k
-  RowVector3 d_length;      // dL_k/dq
-  RowVector3 d_angle;       // dphi_k/dq
+  Vector2 u;                   // unit vector ground hinge -> plate hinge
+  Vector2 w;                   // u rotated +90 degrees
+  double length = 0;           // L_k = l_k + s_k
+  double inverse_length = 0;   // 1 / L_k (one division per link, reused by the dynamics)
+  double angle = 0;            // phi_k (phi1, phi3, phi5)
+  double length_rate = 0;      // Ldot_k = sdot_k
+  double angle_rate = 0;       // phidot_k
+  RowVector3 d_length;         // dL_k/dq
+  RowVector3 d_angle;          // dphi_k/dq
   double length_acc_bias = 0;  // Lddot_k - dL_k qddot
   double angle_acc_bias = 0;   // phiddot_k - dphi_k qddot
 };
 
 struct Kinematics {
   std::array<LinkKinematics, 3> links;
-  Vector2 e, n;               // plate directions
-  Vector2 plate_hinges[3];    // O2, O4, O6
-  Vector2 plate_com;          // S4
+  Vector2 e, n;                 // plate directions
+  Vector2 plate_hinges[3];      // O2, O4, O6
+  Vector2 plate_com;            // S4
   Matrix23 plate_com_jacobian;  // dS4/dq
   Vector2 plate_com_velocity;   // S4dot
   Vector2 plate_com_acc_bias;   // Jdot_S4 qdot
-  Vector6 theta;              // relative hinge angles
+  Vector6 theta;                // relative hinge angles
   Vector6 theta_rate;
 };
 
@@ -83,7 +82,8 @@ void EvaluateKinematics(const Parameters& p, const Eigen::Vector3d& q, const Eig
 
 // Mass centre of link k (0-based) and its velocity / acceleration bias.
 inline Vector2 LinkComPosition(const Parameters& p, const Kinematics& k, int link) {
-  return GroundHinge(p, link) + p.links[static_cast<size_t>(link)].com_distance * k.links[static_cast<size_t>(link)].u;
+  return GroundHinge(p, link) +
+         p.links[static_cast<size_t>(link)].com_distance * k.links[static_cast<size_t>(link)].u;
 }
 
 }  // namespace swingplate

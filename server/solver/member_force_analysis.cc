@@ -14,7 +14,8 @@ struct Extremum {
 double Envelope(const std::vector<Extremum>& pts, double t) {
   if (t <= pts.front().t) return pts.front().v;
   if (t >= pts.back().t) return pts.back().v;
-  const auto hi = std::lower_bound(pts.begin(), pts.end(), t, [](const Extremum& e, double x) { return e.t < x; });
+  const auto hi = std::lower_bound(pts.begin(), pts.end(), t,
+                                   [](const Extremum& e, double x) { return e.t < x; });
   const auto lo = hi - 1;
   const double w = (t - lo->t) / (hi->t - lo->t);
   return lo->v + w * (hi->v - lo->v);
@@ -59,8 +60,8 @@ MemberForceAnalysis AnalyzeMemberForce(std::span<const double> time, std::span<c
   a.oscillation_end_time = time[n - 1];
   a.oscillation_end_phi1 = phi1[n - 1];
   a.oscillation_end_value = values[n - 1];
-  const size_t imax = static_cast<size_t>(std::max_element(values.begin(), values.begin() + static_cast<long>(n)) -
-                                          values.begin());
+  const size_t imax = static_cast<size_t>(
+      std::max_element(values.begin(), values.begin() + static_cast<long>(n)) - values.begin());
   a.maximum = values[imax];
   a.maximum_phi1 = phi1[imax];
   // Mid-line and half-width of the envelopes, evaluated at every extremum.

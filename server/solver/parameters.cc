@@ -14,8 +14,9 @@ double Parameters::EquivalentInertia() const {
 Result<Preset> ParsePreset(std::string_view name) {
   if (name.empty() || name == "as_printed") return Preset::kAsPrinted;
   if (name == "paper_reproduction") return Preset::kPaperReproduction;
-  return Status::InvalidArgument("preset", "unknown preset \"" + std::string(name) +
-                                               "\"; expected \"as_printed\" or \"paper_reproduction\"");
+  return Status::InvalidArgument("preset",
+                                 "unknown preset \"" + std::string(name) +
+                                     "\"; expected \"as_printed\" or \"paper_reproduction\"");
 }
 
 std::string_view PresetName(Preset preset) {
@@ -68,20 +69,25 @@ Status ValidateParameters(const Parameters& p) {
     const std::string prefix = "model.link" + std::to_string(k + 1) + ".";
     Status s;
     if (!(s = Check(l.mass, l.mass > 0, prefix + "mass_kg", "must be > 0")).ok()) return s;
-    if (!(s = Check(l.inertia, l.inertia >= 0, prefix + "inertia_kg_m2", "must be >= 0")).ok()) return s;
+    if (!(s = Check(l.inertia, l.inertia >= 0, prefix + "inertia_kg_m2", "must be >= 0")).ok())
+      return s;
     if (!(s = Check(l.length, l.length > 0, prefix + "length_m", "must be > 0")).ok()) return s;
     if (!(s = Check(l.com_distance, l.com_distance >= 0 && l.com_distance <= l.length,
                     prefix + "com_distance_m", "must lie on the link: 0 <= d <= length"))
              .ok())
       return s;
-    if (!(s = Check(l.stiffness, l.stiffness > 0, prefix + "stiffness_n_per_m", "must be > 0")).ok())
+    if (!(s = Check(l.stiffness, l.stiffness > 0, prefix + "stiffness_n_per_m", "must be > 0"))
+             .ok())
       return s;
-    if (!(s = Check(l.viscosity, l.viscosity >= 0, prefix + "viscosity_n_s_per_m", "must be >= 0")).ok())
+    if (!(s = Check(l.viscosity, l.viscosity >= 0, prefix + "viscosity_n_s_per_m", "must be >= 0"))
+             .ok())
       return s;
   }
   Status s;
-  if (!(s = Check(p.plate_mass, p.plate_mass > 0, "model.plate.mass_kg", "must be > 0")).ok()) return s;
-  if (!(s = Check(p.plate_inertia, p.plate_inertia > 0, "model.plate.inertia_kg_m2", "must be > 0")).ok())
+  if (!(s = Check(p.plate_mass, p.plate_mass > 0, "model.plate.mass_kg", "must be > 0")).ok())
+    return s;
+  if (!(s = Check(p.plate_inertia, p.plate_inertia > 0, "model.plate.inertia_kg_m2", "must be > 0"))
+           .ok())
     return s;
   if (!(s = Check(p.b1 + p.b2, p.b1 + p.b2 > 0, "model.plate.b2_m",
                   "b1 + b2 (after delta_b_m) must be > 0"))
@@ -101,7 +107,8 @@ Status ValidateParameters(const Parameters& p) {
   for (int j = 0; j < 6; ++j) {
     const HingeParameters& h = p.hinges[static_cast<size_t>(j)];
     const std::string prefix = "model.hinge" + std::to_string(j + 1) + ".";
-    if (!(s = Check(h.friction_radius, h.friction_radius >= 0, prefix + "friction_radius_m", "must be >= 0"))
+    if (!(s = Check(h.friction_radius, h.friction_radius >= 0, prefix + "friction_radius_m",
+                    "must be >= 0"))
              .ok())
       return s;
     if (!(s = Check(h.friction_torque, h.friction_torque >= 0, prefix + "friction_torque_nm",

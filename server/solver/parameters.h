@@ -26,12 +26,12 @@ namespace swingplate {
 // One connecting member k = 1, 2, 3: a rigid body turning about its ground
 // hinge, ending in a massless spring-dashpot (eq 12).
 struct LinkParameters {
-  double mass = 5.0;               // m_k [kg]
-  double inertia = 0.4167;         // J_k, centroidal [kg m^2]
-  double length = 1.0;             // l_k, natural length [m]
-  double com_distance = 0.5;       // d_k, ground hinge to mass centre [m]
-  double stiffness = 5e8;          // c_k [N/m]
-  double viscosity = 0.0;          // beta_k [N s/m]
+  double mass = 5.0;          // m_k [kg]
+  double inertia = 0.4167;    // J_k, centroidal [kg m^2]
+  double length = 1.0;        // l_k, natural length [m]
+  double com_distance = 0.5;  // d_k, ground hinge to mass centre [m]
+  double stiffness = 5e8;     // c_k [N/m]
+  double viscosity = 0.0;     // beta_k [N s/m]
 };
 
 // One hinge j = 1..6 (O1..O6): friction law eq 11.
@@ -42,13 +42,13 @@ struct HingeParameters {
 
 struct Parameters {
   std::array<LinkParameters, 3> links;
-  double plate_mass = 3000.0;      // m4 [kg]
-  double plate_inertia = 1250.0;   // J4 [kg m^2]
-  double b1 = 1.0;                 // O1O3 = O2O4 [m]
-  double b2 = 1.0;                 // O3O5 = O4O6 [m]
-  double b3 = 1.0;                 // along the plate, O2 to S4 [m]
-  double b4 = 0.5;                 // normal to the plate, O2 to S4 [m]
-  double gravity = 9.81;           // g [m/s^2] (reading 1: 9.81, not 9.80665)
+  double plate_mass = 3000.0;     // m4 [kg]
+  double plate_inertia = 1250.0;  // J4 [kg m^2]
+  double b1 = 1.0;                // O1O3 = O2O4 [m]
+  double b2 = 1.0;                // O3O5 = O4O6 [m]
+  double b3 = 1.0;                // along the plate, O2 to S4 [m]
+  double b4 = 0.5;                // normal to the plate, O2 to S4 [m]
+  double gravity = 9.81;          // g [m/s^2] (reading 1: 9.81, not 9.80665)
   std::array<HingeParameters, 6> hinges;
 
   // sum_k (J_k + m_k d_k^2) + m4 l1^2: the pendulum's equivalent inertia Je.

@@ -10,13 +10,16 @@ ChannelSelection ChannelSelection::All() {
   return s;
 }
 
-Result<ChannelSelection> ChannelSelection::FromNames(std::span<const std::string> names, std::string_view field) {
+Result<ChannelSelection> ChannelSelection::FromNames(std::span<const std::string> names,
+                                                     std::string_view field) {
   if (names.empty()) return All();
   ChannelSelection s;
   for (size_t i = 0; i < names.size(); ++i) {
     const std::optional<int> c = FindChannel(names[i]);
     const std::string where = std::string(field) + "[" + std::to_string(i) + "]";
-    if (!c) return Status::InvalidArgument(where, "unknown channel \"" + names[i] + "\" (see ModelInfo.channels)");
+    if (!c)
+      return Status::InvalidArgument(
+          where, "unknown channel \"" + names[i] + "\" (see ModelInfo.channels)");
     if (std::find(s.channels_.begin(), s.channels_.end(), *c) != s.channels_.end())
       return Status::InvalidArgument(where, "channel \"" + names[i] + "\" is listed twice");
     s.channels_.push_back(*c);
@@ -25,7 +28,9 @@ Result<ChannelSelection> ChannelSelection::FromNames(std::span<const std::string
 }
 
 DecimatingSink::DecimatingSink(ChannelSelection selection, int decimation, Callback callback)
-    : selection_(std::move(selection)), decimation_(std::max(1, decimation)), callback_(std::move(callback)) {
+    : selection_(std::move(selection)),
+      decimation_(std::max(1, decimation)),
+      callback_(std::move(callback)) {
   buffer_.resize(selection_.size());
 }
 

@@ -27,7 +27,8 @@ class ChannelSelection {
   static ChannelSelection All();
   // Names as in GetChannelInfo(); an empty list means all. `field` names the
   // request field for errors ("history.channels").
-  static Result<ChannelSelection> FromNames(std::span<const std::string> names, std::string_view field);
+  static Result<ChannelSelection> FromNames(std::span<const std::string> names,
+                                            std::string_view field);
 
   const std::vector<int>& channels() const { return channels_; }
   size_t size() const { return channels_.size(); }

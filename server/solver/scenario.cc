@@ -22,13 +22,16 @@ Status ValidateScenario(const Scenario& s) {
       return Status::InvalidArgument("initial.equilibrium.phi1_deg", "must be a finite number");
     if (std::abs(ic.phi1_0) >= kHalfPi)
       return Status::InvalidArgument("initial.equilibrium.phi1_deg", "must satisfy |phi1| < 90");
-    if (Status st = CheckFinite(ic.l1_offset, "initial.equilibrium.l1_offset_m"); !st.ok()) return st;
+    if (Status st = CheckFinite(ic.l1_offset, "initial.equilibrium.l1_offset_m"); !st.ok())
+      return st;
     if (std::abs(ic.l1_offset) >= 0.1 * s.parameters.links[0].length)
       return Status::InvalidArgument("initial.equilibrium.l1_offset_m",
                                      "must be smaller than 10 % of link 1's length");
-    if (Status st = CheckFinite(ic.phi7_offset, "initial.equilibrium.phi7_offset_deg"); !st.ok()) return st;
+    if (Status st = CheckFinite(ic.phi7_offset, "initial.equilibrium.phi7_offset_deg"); !st.ok())
+      return st;
     if (std::abs(ic.phi7_offset) >= kHalfPi)
-      return Status::InvalidArgument("initial.equilibrium.phi7_offset_deg", "must satisfy |offset| < 90");
+      return Status::InvalidArgument("initial.equilibrium.phi7_offset_deg",
+                                     "must satisfy |offset| < 90");
   } else {
     const char* names[3] = {"initial.explicit_state.phi1_deg", "initial.explicit_state.l1_m",
                             "initial.explicit_state.phi7_deg"};
@@ -42,7 +45,8 @@ Status ValidateScenario(const Scenario& s) {
     if (std::abs(ic.position[2]) >= kHalfPi)
       return Status::InvalidArgument(names[2], "must satisfy |phi7| < 90");
   }
-  const char* vnames[3] = {"initial.explicit_state.phi1_dot_rad_s", "initial.explicit_state.l1_dot_m_s",
+  const char* vnames[3] = {"initial.explicit_state.phi1_dot_rad_s",
+                           "initial.explicit_state.l1_dot_m_s",
                            "initial.explicit_state.phi7_dot_rad_s"};
   for (int i = 0; i < 3; ++i)
     if (Status st = CheckFinite(ic.velocity[i], vnames[i]); !st.ok()) return st;

@@ -54,7 +54,7 @@ enum class IntegratorKind {
 struct SolverOptions {
   FrictionMethod friction_method = FrictionMethod::kFixedPoint;
   DynamicsFormulation formulation = DynamicsFormulation::kLagrange;
-  double friction_tolerance = 1e-9;   // max |M[s+1] - M[s]| [N m]
+  double friction_tolerance = 1e-9;  // max |M[s+1] - M[s]| [N m]
   int friction_max_iterations = 100;
   IntegratorKind integrator = IntegratorKind::kRungeKutta4;
   double step = 1e-3;                 // h [s] (RK4; initial step for DP45)

@@ -15,12 +15,18 @@ namespace swingplate {
 
 std::string_view RunStatusName(RunStatus s) {
   switch (s) {
-    case RunStatus::kOk: return "ok";
-    case RunStatus::kFrictionLocking: return "friction_locking";
-    case RunStatus::kNonConvergence: return "non_convergence";
-    case RunStatus::kInvalid: return "invalid";
-    case RunStatus::kCancelled: return "cancelled";
-    case RunStatus::kTimeLimit: return "time_limit";
+    case RunStatus::kOk:
+      return "ok";
+    case RunStatus::kFrictionLocking:
+      return "friction_locking";
+    case RunStatus::kNonConvergence:
+      return "non_convergence";
+    case RunStatus::kInvalid:
+      return "invalid";
+    case RunStatus::kCancelled:
+      return "cancelled";
+    case RunStatus::kTimeLimit:
+      return "time_limit";
   }
   return "unknown";
 }
@@ -82,7 +88,7 @@ class SummaryRecorder {
       }
     }
     for (size_t c = 0; c < kForceChannels; ++c) {
-      const bool lower = v[c] < min_[c], higher = v[c] > max_[c];
+      const bool lower = v[c]<min_[c], higher = v[c]> max_[c];
       min_[c] = lower ? v[c] : min_[c];
       time_of_min_[c] = lower ? t : time_of_min_[c];
       max_[c] = higher ? v[c] : max_[c];
@@ -115,7 +121,8 @@ class SummaryRecorder {
         break;
       }
     }
-    for (size_t m = 0; m < 3; ++m) out->members[m] = AnalyzeMemberForce(series_.time, series_.phi1, series_.member[m], end);
+    for (size_t m = 0; m < 3; ++m)
+      out->members[m] = AnalyzeMemberForce(series_.time, series_.phi1, series_.member[m], end);
   }
 
  private:
@@ -150,12 +157,13 @@ RunStatus StatusOf(FrictionOutcome o) {
 }
 
 std::string DescribeFailure(FrictionOutcome o, const FrictionSolution& f, double t) {
-  std::string what = o == FrictionOutcome::kLocking
-                         ? "kinetic friction locking: the friction system (eqs 11-14) has no unique solution"
-                         : "friction iteration did not converge";
+  std::string what =
+      o == FrictionOutcome::kLocking
+          ? "kinetic friction locking: the friction system (eqs 11-14) has no unique solution"
+          : "friction iteration did not converge";
   return what + " at t = " + std::to_string(t) + " s after " + std::to_string(f.iterations) +
-         " iterations (last correction " + std::to_string(f.last_correction) + " N m, contraction bound " +
-         std::to_string(f.contraction_bound) + ")";
+         " iterations (last correction " + std::to_string(f.last_correction) +
+         " N m, contraction bound " + std::to_string(f.contraction_bound) + ")";
 }
 
 }  // namespace
@@ -163,7 +171,8 @@ std::string DescribeFailure(FrictionOutcome o, const FrictionSolution& f, double
 Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
   const auto wall_start = std::chrono::steady_clock::now();
   Result<InitialState> initial = ComputeInitialState(scenario);
-  if (!initial.ok() && initial.status().code() == StatusCode::kInvalidArgument) return initial.status();
+  if (!initial.ok() && initial.status().code() == StatusCode::kInvalidArgument)
+    return initial.status();
   Summary summary;
   if (!initial.ok()) {
     summary.status = RunStatus::kNonConvergence;
@@ -176,12 +185,15 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
   const SolverOptions& opt = scenario.solver;
   const StopCondition& stop = scenario.stop;
   const bool adaptive = opt.integrator == IntegratorKind::kDormandPrince45;
-  const double t_limit = stop.kind == StopCondition::Kind::kFinalTime ? stop.final_time : stop.max_time;
+  const double t_limit =
+      stop.kind == StopCondition::Kind::kFinalTime ? stop.final_time : stop.max_time;
   const int reversals_wanted = stop.kind == StopCondition::Kind::kFirstSemicycle ? 1
-                               : stop.kind == StopCondition::Kind::kSemicycles   ? stop.semicycles
-                                                                                  : std::numeric_limits<int>::max();
+                               : stop.kind == StopCondition::Kind::kSemicycles
+                                   ? stop.semicycles
+                                   : std::numeric_limits<int>::max();
   const double nominal_step = adaptive ? std::min(opt.step, opt.max_step) : opt.step;
-  SummaryRecorder recorder(static_cast<size_t>(std::min(t_limit / (adaptive ? opt.max_step : opt.step), 4.0e6)) + 4);
+  SummaryRecorder recorder(
+      static_cast<size_t>(std::min(t_limit / (adaptive ? opt.max_step : opt.step), 4.0e6)) + 4);
 
   EquationsOfMotion eom(p, opt);
   FrictionOutcome failure = FrictionOutcome::kConverged;
@@ -204,7 +216,8 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
     summary.message = DescribeFailure(failure, eom.last().friction, when);
     summary.failure_time = when;
     if (sink) {
-      sink->OnEvent({failure == FrictionOutcome::kLocking ? Event::Kind::kFrictionLocking : Event::Kind::kNonConvergence,
+      sink->OnEvent({failure == FrictionOutcome::kLocking ? Event::Kind::kFrictionLocking
+                                                          : Event::Kind::kNonConvergence,
                      when, n, 0, 0.0});
     }
   };
@@ -217,8 +230,9 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
     const double energy0 = sample[kEnergyBalance];
     double max_energy_error = 0.0;
     // Direction of the swing: towards the bottom, or as the initial velocity says.
-    double direction = summary.initial.velocity[0] != 0.0 ? (summary.initial.velocity[0] > 0 ? 1.0 : -1.0)
-                       : (y[0] < 0 ? 1.0 : -1.0);
+    double direction = summary.initial.velocity[0] != 0.0
+                           ? (summary.initial.velocity[0] > 0 ? 1.0 : -1.0)
+                           : (y[0] < 0 ? 1.0 : -1.0);
     const double phi1_start = y[0];
     int reversals = 0;
     // Sticking (MODEL.md reading 5): with Coulomb friction a plate that comes
@@ -240,7 +254,9 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
       if (t >= t_limit - 1e-12 * nominal_step) {
         if (stop.kind != StopCondition::Kind::kFinalTime) {
           summary.status = RunStatus::kTimeLimit;
-          summary.message = "the stop condition was not reached before max_time_s = " + std::to_string(t_limit) + " s";
+          summary.message =
+              "the stop condition was not reached before max_time_s = " + std::to_string(t_limit) +
+              " s";
           summary.failure_time = t;
         }
         break;
@@ -255,8 +271,10 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
         while (true) {
           double err = 0.0;
           eom.BeginAttempt();
-          ok = DormandPrinceStep(f, step, y, k1, opt.relative_tolerance, opt.absolute_tolerance, &y_next, &k_next, &err);
-          const double factor = ok ? std::clamp(0.9 * std::pow(std::max(err, 1e-10), -0.2), 0.2, 5.0) : 0.25;
+          ok = DormandPrinceStep(f, step, y, k1, opt.relative_tolerance, opt.absolute_tolerance,
+                                 &y_next, &k_next, &err);
+          const double factor =
+              ok ? std::clamp(0.9 * std::pow(std::max(err, 1e-10), -0.2), 0.2, 5.0) : 0.25;
           if (ok && err <= 1.0) {
             h = std::min(step * factor, opt.max_step);
             break;
@@ -285,7 +303,8 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
       if (!ok) {
         if (adaptive && failure == FrictionOutcome::kConverged) {
           summary.status = RunStatus::kNonConvergence;
-          summary.message = "adaptive step size fell below min_step at t = " + std::to_string(t) + " s";
+          summary.message =
+              "adaptive step size fell below min_step at t = " + std::to_string(t) + " s";
           summary.failure_time = t;
         } else {
           fail(t);
@@ -306,25 +325,29 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
       const Vector6& new_signs = eom.last().signs;
       if (sink) {
         for (int j = 0; j < 6; ++j)
-          if (new_signs[j] != signs[j]) sink->OnEvent({Event::Kind::kFrictionSignChange, t, n, j + 1, new_signs[j]});
+          if (new_signs[j] != signs[j])
+            sink->OnEvent({Event::Kind::kFrictionSignChange, t, n, j + 1, new_signs[j]});
       }
 
       // End of a semicycle: phi1dot leaves the swing direction.
       peak_rate = std::max(peak_rate, std::abs(y[3]));
       const bool creeping = std::abs(y[3]) < 0.01 * peak_rate && eom.SignsChangedInStep();
-      creep_time = creeping ? creep_time + step : (std::abs(y[3]) < 0.01 * peak_rate ? creep_time : 0.0);
+      creep_time =
+          creeping ? creep_time + step : (std::abs(y[3]) < 0.01 * peak_rate ? creep_time : 0.0);
       if (creep_time >= 0.05) {
         const bool before_bottom = phi1_start != 0.0 && y[0] * phi1_start > 0.0;
         summary.status = RunStatus::kFrictionLocking;
         summary.message = std::string("kinetic friction locking: the plate sticks at phi1 = ") +
                           std::to_string(y[0] * 180.0 / 3.14159265358979323846) + " deg" +
-                          (before_bottom ? " before reaching the bottom" : "") + " (phi1dot creeps at " +
-                          std::to_string(y[3]) + " rad/s while the friction signs chatter)";
+                          (before_bottom ? " before reaching the bottom" : "") +
+                          " (phi1dot creeps at " + std::to_string(y[3]) +
+                          " rad/s while the friction signs chatter)";
         summary.failure_time = t;
         if (reversals == 0) {
           summary.phi1_tau = summary.phi1_last_step = y[0];
           summary.tau = summary.tau_last_step = t;
-          summary.delta_phi1 = 100.0 * (std::abs(phi1_start) - std::abs(y[0])) / std::abs(phi1_start);
+          summary.delta_phi1 =
+              100.0 * (std::abs(phi1_start) - std::abs(y[0])) / std::abs(phi1_start);
         }
         if (sink) sink->OnEvent({Event::Kind::kFrictionLocking, t, n, 0, y[0]});
         break;
@@ -337,7 +360,8 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
       const bool swing_begun = reversals > 0 || std::abs(y[0] - phi1_start) >= kSwingBegun;
       const bool reversal = swing_begun && phi1dot_prev * direction > 0 && y[3] * direction <= 0;
       if (reversal) {
-        const QuinticHermite hermite{step, phi1_prev, phi1dot_prev, phi1ddot_prev, y[0], y[3], k1[3]};
+        const QuinticHermite hermite{step, phi1_prev, phi1dot_prev, phi1ddot_prev,
+                                     y[0], y[3],      k1[3]};
         const double theta = y[3] == 0.0 ? 1.0 : hermite.RateRoot();
         const double t_end = t - step + theta * step;
         const double phi1_end = hermite.Value(theta);
@@ -350,10 +374,12 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
           summary.tau_last_step = previous_time;
           summary.phi1_tau = phi1_end;
           summary.phi1_last_step = previous_phi1;
-          summary.delta_phi1 = 100.0 * (std::abs(phi1_start) - std::abs(phi1_end)) / std::abs(phi1_start);
+          summary.delta_phi1 =
+              100.0 * (std::abs(phi1_start) - std::abs(phi1_end)) / std::abs(phi1_start);
           // Reading 5: stopping on the starting side = the plate stopped
           // before reaching the bottom (kinetic friction locking).
-          if (phi1_start != 0.0 && phi1_end * phi1_start >= 0.0 && summary.initial.velocity.isZero()) {
+          if (phi1_start != 0.0 && phi1_end * phi1_start >= 0.0 &&
+              summary.initial.velocity.isZero()) {
             summary.status = RunStatus::kFrictionLocking;
             summary.message = "kinetic friction locking: the plate stopped at phi1 = " +
                               std::to_string(phi1_end * 180.0 / 3.14159265358979323846) +
@@ -376,7 +402,8 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
   summary.stats.evaluations = eom.evaluations();
   summary.stats.friction_iterations = eom.iterations();
   summary.stats.max_friction_iterations = eom.max_iterations();
-  summary.stats.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  summary.stats.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return summary;
 }
 

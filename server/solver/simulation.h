@@ -19,14 +19,14 @@ namespace swingplate {
 
 struct Event {
   enum class Kind {
-    kSemicycleEnd,         // phi1dot reversed; value = phi1 [rad]
-    kFrictionSignChange,   // hinge `hinge` (1..6) changed sgn(thetadot); value = new sign
-    kFrictionLocking,      // the run stops with RunStatus::kFrictionLocking
-    kNonConvergence,       // the run stops with RunStatus::kNonConvergence
+    kSemicycleEnd,        // phi1dot reversed; value = phi1 [rad]
+    kFrictionSignChange,  // hinge `hinge` (1..6) changed sgn(thetadot); value = new sign
+    kFrictionLocking,     // the run stops with RunStatus::kFrictionLocking
+    kNonConvergence,      // the run stops with RunStatus::kNonConvergence
   };
   Kind kind;
-  double time = 0.0;   // [s] (interpolated for kSemicycleEnd)
-  long step = 0;       // sample index at or after the event
+  double time = 0.0;  // [s] (interpolated for kSemicycleEnd)
+  long step = 0;      // sample index at or after the event
   int hinge = 0;
   double value = 0.0;
 };

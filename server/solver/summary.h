@@ -16,12 +16,12 @@ namespace swingplate {
 
 enum class RunStatus {
   kOk = 0,
-  kFrictionLocking,   // eqs 11-14 have no or several solutions, or the plate
-                      // stopped before the bottom (reading 5)
-  kNonConvergence,    // friction iteration, equilibrium or step control failed
-  kInvalid,           // the scenario was rejected (see Status)
-  kCancelled,         // the sink asked to stop
-  kTimeLimit,         // stop condition not reached before max_time
+  kFrictionLocking,  // eqs 11-14 have no or several solutions, or the plate
+                     // stopped before the bottom (reading 5)
+  kNonConvergence,   // friction iteration, equilibrium or step control failed
+  kInvalid,          // the scenario was rejected (see Status)
+  kCancelled,        // the sink asked to stop
+  kTimeLimit,        // stop condition not reached before max_time
 };
 std::string_view RunStatusName(RunStatus s);
 
@@ -48,32 +48,32 @@ struct MemberForceAnalysis {
   bool has_smooth_rise = false;
   // End of the initial oscillatory interval: the last local extremum before
   // the monotone rise to the maximum.
-  double oscillation_end_time = 0.0;    // [s]
-  double oscillation_end_phi1 = 0.0;    // [rad]
-  double oscillation_end_value = 0.0;   // [N] start of the smooth rise
-  double maximum = 0.0;                 // [N]
-  double maximum_phi1 = 0.0;            // [rad]
+  double oscillation_end_time = 0.0;   // [s]
+  double oscillation_end_phi1 = 0.0;   // [rad]
+  double oscillation_end_value = 0.0;  // [N] start of the smooth rise
+  double maximum = 0.0;                // [N]
+  double maximum_phi1 = 0.0;           // [rad]
   // Value at the last sample before the friction signs flip near the turning
   // point (reading 4); equals the value at tau_last_step when no flip occurs.
-  double end_value = 0.0;               // [N]
+  double end_value = 0.0;  // [N]
   // Envelopes through the local maxima and minima: mid-line and half-width.
-  double max_mean = 0.0;                // largest mid-line value [N]
-  double amplitude_at_max_mean = 0.0;   // [N]
-  double end_mean = 0.0;                // at the end of the interval [N]
-  double end_amplitude = 0.0;           // [N]
+  double max_mean = 0.0;               // largest mid-line value [N]
+  double amplitude_at_max_mean = 0.0;  // [N]
+  double end_mean = 0.0;               // at the end of the interval [N]
+  double end_amplitude = 0.0;          // [N]
   int local_extrema = 0;
 };
 
 struct SolverStatistics {
   long steps = 0;
-  long rejected_steps = 0;            // adaptive integrator only
+  long rejected_steps = 0;  // adaptive integrator only
   // Adaptive integrator only: steps of min_step taken over a friction sign
   // switch (the right-hand side jumps there, so no step size meets the
   // error tolerance; the error of such a step is O(min_step x the jump)).
   long switch_steps = 0;
-  long evaluations = 0;               // friction-system solves
-  long friction_iterations = 0;       // summed over evaluations
-  int max_friction_iterations = 0;    // largest per evaluation
+  long evaluations = 0;             // friction-system solves
+  long friction_iterations = 0;     // summed over evaluations
+  int max_friction_iterations = 0;  // largest per evaluation
   double wall_seconds = 0.0;
   double final_time = 0.0;            // [s]
   double energy_balance_error = 0.0;  // max |E(t) + W(t) - E(0)| [J]
@@ -81,8 +81,8 @@ struct SolverStatistics {
 
 struct Summary {
   RunStatus status = RunStatus::kOk;
-  std::string message;       // why, when status != kOk
-  double failure_time = 0;   // [s] where the run stopped for status != kOk
+  std::string message;      // why, when status != kOk
+  double failure_time = 0;  // [s] where the run stopped for status != kOk
 
   InitialState initial;
 
@@ -90,12 +90,12 @@ struct Summary {
   // tau_last_step is the last step with phi1dot still in the swing's direction
   // (how the paper prints tau).
   bool semicycle_complete = false;
-  double tau = 0.0;                   // [s]
-  double tau_last_step = 0.0;         // [s]
-  double phi1_tau = 0.0;              // [rad] at tau
-  double phi1_last_step = 0.0;        // [rad] at tau_last_step
-  double delta_phi1 = 0.0;            // (|phi1(0)| - |phi1(tau)|) / |phi1(0)| [%]
-  double max_phi1_dot = 0.0;          // max |phi1dot| over the semicycle [rad/s]
+  double tau = 0.0;                         // [s]
+  double tau_last_step = 0.0;               // [s]
+  double phi1_tau = 0.0;                    // [rad] at tau
+  double phi1_last_step = 0.0;              // [rad] at tau_last_step
+  double delta_phi1 = 0.0;                  // (|phi1(0)| - |phi1(tau)|) / |phi1(0)| [%]
+  double max_phi1_dot = 0.0;                // max |phi1dot| over the semicycle [rad/s]
   std::vector<double> semicycle_end_times;  // every reversal of phi1dot [s]
   std::vector<double> semicycle_end_phi1;   // [rad]
 

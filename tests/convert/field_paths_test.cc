@@ -1,12 +1,13 @@
 // Field paths: canonical paths and aliases, setting and reading numeric
 // scenario fields by name (sweep axes), the "unset means" values used as the
 // base of sensitivities, and reading summary values by path.
-#include <cmath>
-#include <string>
+#include "convert/field_paths.h"
 
 #include <gtest/gtest.h>
 
-#include "convert/field_paths.h"
+#include <cmath>
+#include <string>
+
 #include "convert/model_info.h"
 #include "convert/scenario_conversion.h"
 #include "scenario_test_support.h"
@@ -16,15 +17,22 @@ namespace {
 
 using testing::Message;
 
-std::string ErrorField(const Result<std::string>& r) { return r.ok() ? "(accepted)" : r.status().field(); }
+std::string ErrorField(const Result<std::string>& r) {
+  return r.ok() ? "(accepted)" : r.status().field();
+}
 
 TEST(CanonicalPath, AliasesResolveToTheirFields) {
   const std::pair<const char*, const char*> expected[] = {
-      {"stiffness", "model.stiffness_n_per_m"}, {"damping", "model.damping_factor"},
-      {"viscosity", "model.viscosity_n_s_per_m"}, {"dl", "model.delta_l_m"},
-      {"db", "model.delta_b_m"},               {"r", "model.friction_radius_m"},
-      {"m0", "model.friction_torque_nm"},      {"phi1", "initial.equilibrium.phi1_deg"},
-      {"step", "solver.step_s"},               {"mass", "model.plate.mass_kg"},
+      {"stiffness", "model.stiffness_n_per_m"},
+      {"damping", "model.damping_factor"},
+      {"viscosity", "model.viscosity_n_s_per_m"},
+      {"dl", "model.delta_l_m"},
+      {"db", "model.delta_b_m"},
+      {"r", "model.friction_radius_m"},
+      {"m0", "model.friction_torque_nm"},
+      {"phi1", "initial.equilibrium.phi1_deg"},
+      {"step", "solver.step_s"},
+      {"mass", "model.plate.mass_kg"},
   };
   for (const auto& [alias, path] : expected) {
     Result<std::string> c = CanonicalScenarioPath(alias, "axes[0].field");
@@ -43,7 +51,8 @@ TEST(CanonicalPath, AliasesResolveToTheirFields) {
 }
 
 TEST(CanonicalPath, ErrorsNameTheCallersField) {
-  EXPECT_EQ(ErrorField(CanonicalScenarioPath("model.bogus", "sweep.axes[1].field")), "sweep.axes[1].field");
+  EXPECT_EQ(ErrorField(CanonicalScenarioPath("model.bogus", "sweep.axes[1].field")),
+            "sweep.axes[1].field");
   EXPECT_EQ(ErrorField(CanonicalScenarioPath("stifness", "axis")), "axis");
   EXPECT_EQ(ErrorField(CanonicalScenarioPath("", "axis")), "axis");
   // Non-numeric fields.
@@ -51,13 +60,15 @@ TEST(CanonicalPath, ErrorsNameTheCallersField) {
   EXPECT_EQ(ErrorField(CanonicalScenarioPath("label", "axis")), "axis");
   EXPECT_EQ(ErrorField(CanonicalScenarioPath("model.link1", "axis")), "axis");
   EXPECT_EQ(ErrorField(CanonicalScenarioPath("solver.friction_method", "axis")), "axis");
-  EXPECT_EQ(ErrorField(CanonicalScenarioPath("initial.equilibrium.start_short_by_delta_l", "axis")), "axis");
+  EXPECT_EQ(ErrorField(CanonicalScenarioPath("initial.equilibrium.start_short_by_delta_l", "axis")),
+            "axis");
   // Paths that go on past a scalar.
   EXPECT_EQ(ErrorField(CanonicalScenarioPath("model.stiffness_n_per_m.x", "axis")), "axis");
   Result<std::string> r = CanonicalScenarioPath("model.link2.lenght_m", "axis");
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.status().rule().find("lenght_m"), std::string::npos) << r.status().rule();
-  Result<std::string> b = CanonicalScenarioPath("initial.equilibrium.start_short_by_delta_l", "axis");
+  Result<std::string> b =
+      CanonicalScenarioPath("initial.equilibrium.start_short_by_delta_l", "axis");
   ASSERT_FALSE(b.ok());
   EXPECT_NE(b.status().rule().find("not a numeric field"), std::string::npos) << b.status().rule();
 }
@@ -97,7 +108,8 @@ TEST(SetScenarioNumber, IntegerFieldsNeedIntegers) {
 }
 
 TEST(SetScenarioNumber, ViscosityReplacesDampingFactorAtTheSameLevel) {
-  v1::Scenario m = Message(R"({"model": {"damping_factor": 0.2, "link1": {"viscosity_n_s_per_m": 100}}})");
+  v1::Scenario m =
+      Message(R"({"model": {"damping_factor": 0.2, "link1": {"viscosity_n_s_per_m": 100}}})");
   ASSERT_TRUE(SetScenarioNumber(&m, "viscosity", 5e4, "f").ok());
   EXPECT_FALSE(m.model().has_damping_factor());
   ASSERT_TRUE(SetScenarioNumber(&m, "model.link1.damping_factor", 0.05, "f").ok());
@@ -123,7 +135,7 @@ TEST(GetScenarioNumber, SetValuesAndDocumentedDefaults) {
   EXPECT_NEAR(get("damping"), 0.1, 1e-15);
   EXPECT_NEAR(get("viscosity"), 2 * 0.1 * std::sqrt(3 * 2e8 * 3000.0) / 3, 1e-8);
   EXPECT_NEAR(get("model.link1.inertia_kg_m2"), 0.714, 1e-12);
-  EXPECT_EQ(get("model.link2.length_m"), 1.0);  // before Dl
+  EXPECT_EQ(get("model.link2.length_m"), 1.0);             // before Dl
   EXPECT_EQ(get("initial.equilibrium.l1_offset_m"), 0.0);  // the -Dl shift is separate
   EXPECT_EQ(get("phi1"), -30.0);
   EXPECT_EQ(get("initial.explicit_state.l1_m"), 1.0);
@@ -207,9 +219,10 @@ TEST(GetSummaryNumber, ReadsScalarsNestedFieldsAndChannels) {
 
 TEST(GetSummaryNumber, ErrorsNameTheCallersField) {
   const v1::Summary m = SampleSummary();
-  for (const char* bad : {"bogus", "forces", "forces.X9.max", "forces.N2", "forces.N2.channel", "members.N2.nope",
-                          "status", "message", "semicycle_complete", "semicycle_end_times_s.2",
-                          "semicycle_end_times_s.x", "tau_s.x", "stats", ""}) {
+  for (const char* bad :
+       {"bogus", "forces", "forces.X9.max", "forces.N2", "forces.N2.channel", "members.N2.nope",
+        "status", "message", "semicycle_complete", "semicycle_end_times_s.2",
+        "semicycle_end_times_s.x", "tau_s.x", "stats", ""}) {
     Result<double> v = GetSummaryNumber(m, bad, "sensitivity.outputs[3]");
     EXPECT_FALSE(v.ok()) << bad;
     if (!v.ok()) {

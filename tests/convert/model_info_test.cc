@@ -2,15 +2,16 @@
 // are what an empty scenario resolves to, and its ranges are the ones the
 // converter enforces (values at and beyond each bound are accepted or rejected
 // as advertised, naming that field).
+#include "convert/model_info.h"
+
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <functional>
 #include <map>
 #include <string>
 
-#include <gtest/gtest.h>
-
 #include "convert/field_paths.h"
-#include "convert/model_info.h"
 #include "convert/scenario_conversion.h"
 
 namespace swingplate::convert {
@@ -19,13 +20,15 @@ namespace {
 using google::protobuf::Descriptor;
 using google::protobuf::FieldDescriptor;
 
-void CollectNumericPaths(const Descriptor& type, const std::string& prefix, std::vector<std::string>* out) {
+void CollectNumericPaths(const Descriptor& type, const std::string& prefix,
+                         std::vector<std::string>* out) {
   for (int i = 0; i < type.field_count(); ++i) {
     const FieldDescriptor& f = *type.field(i);
     const std::string path = prefix + f.name();
     if (f.cpp_type() == FieldDescriptor::CPPTYPE_MESSAGE) {
       CollectNumericPaths(*f.message_type(), path + ".", out);
-    } else if (f.cpp_type() != FieldDescriptor::CPPTYPE_STRING && f.cpp_type() != FieldDescriptor::CPPTYPE_BOOL &&
+    } else if (f.cpp_type() != FieldDescriptor::CPPTYPE_STRING &&
+               f.cpp_type() != FieldDescriptor::CPPTYPE_BOOL &&
                f.cpp_type() != FieldDescriptor::CPPTYPE_ENUM) {
       out->push_back(path);
     }
@@ -34,7 +37,8 @@ void CollectNumericPaths(const Descriptor& type, const std::string& prefix, std:
 
 std::map<std::string, v1::ParameterInfo> ParametersByField(const v1::ModelInfo& info) {
   std::map<std::string, v1::ParameterInfo> m;
-  for (const v1::ParameterInfo& p : info.parameters()) EXPECT_TRUE(m.emplace(p.field(), p).second) << p.field();
+  for (const v1::ParameterInfo& p : info.parameters())
+    EXPECT_TRUE(m.emplace(p.field(), p).second) << p.field();
   return m;
 }
 
@@ -44,7 +48,9 @@ TEST(ModelInfo, ListsEveryNumericScenarioFieldOnce) {
   const v1::ModelInfo info = BuildModelInfo();
   const auto by_field = ParametersByField(info);
   EXPECT_EQ(paths.size(), by_field.size());
-  EXPECT_EQ(paths.size(), 69u);  // 8 model + 6 plate + 3 x 7 link + 6 x 2 hinge + 6 + 6 initial + 7 solver + 3 stop
+  EXPECT_EQ(
+      paths.size(),
+      69u);  // 8 model + 6 plate + 3 x 7 link + 6 x 2 hinge + 6 + 6 initial + 7 solver + 3 stop
   for (const std::string& path : paths) {
     auto it = by_field.find(path);
     ASSERT_NE(it, by_field.end()) << path;
@@ -94,11 +100,13 @@ TEST(ModelInfo, RangesAreTheEnforcedRules) {
   int bounded = 0;
   for (const v1::ParameterInfo& p : info.parameters()) {
     SCOPED_TRACE(p.field());
-    const bool integer = p.field() == "solver.friction_max_iterations" || p.field() == "stop.semicycles";
+    const bool integer =
+        p.field() == "solver.friction_max_iterations" || p.field() == "stop.semicycles";
     EXPECT_EQ(Rejects(p.field(), p.default_value()), "(accepted)");
     if (std::isfinite(p.min())) {
       ++bounded;
-      const double below = integer ? p.min() - 1 : p.min() - std::max(1e-6, 1e-6 * std::abs(p.min()));
+      const double below =
+          integer ? p.min() - 1 : p.min() - std::max(1e-6, 1e-6 * std::abs(p.min()));
       EXPECT_EQ(Rejects(p.field(), below), p.field());
       EXPECT_EQ(Rejects(p.field(), p.min()), p.min_exclusive() ? p.field() : "(accepted)");
     } else {
@@ -106,7 +114,8 @@ TEST(ModelInfo, RangesAreTheEnforcedRules) {
     }
     if (std::isfinite(p.max())) {
       const bool max_exclusive = p.description().find("maximum is exclusive") != std::string::npos;
-      const double above = integer ? p.max() + 1 : p.max() + std::max(1e-6, 1e-6 * std::abs(p.max()));
+      const double above =
+          integer ? p.max() + 1 : p.max() + std::max(1e-6, 1e-6 * std::abs(p.max()));
       EXPECT_EQ(Rejects(p.field(), above), p.field());
       EXPECT_EQ(Rejects(p.field(), p.max()), max_exclusive ? p.field() : "(accepted)");
     } else {
@@ -135,10 +144,12 @@ TEST(ModelInfo, PresetsChannelsAndAliases) {
   EXPECT_EQ(info.channels(kN2).name(), "N2");
   EXPECT_EQ(info.channels(kN2).unit(), "N");
   EXPECT_EQ(info.channels(kM1).unit(), "N m");
-  for (int c = 0; c < kNumChannels; ++c) EXPECT_EQ(info.channels(c).description(), GetChannelInfo(c).description);
+  for (int c = 0; c < kNumChannels; ++c)
+    EXPECT_EQ(info.channels(c).description(), GetChannelInfo(c).description);
   const auto by_field = ParametersByField(info);
   ASSERT_EQ(static_cast<size_t>(info.aliases_size()), ScenarioAliases().size());
-  for (const v1::FieldAlias& a : info.aliases()) EXPECT_EQ(by_field.count(a.field()), 1u) << a.alias();
+  for (const v1::FieldAlias& a : info.aliases())
+    EXPECT_EQ(by_field.count(a.field()), 1u) << a.alias();
   EXPECT_FALSE(info.has_limits());
 }
 

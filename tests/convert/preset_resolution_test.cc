@@ -1,9 +1,9 @@
 // Presets and the resolution order of scenario_conversion.h: documented
 // defaults, D -> beta per member, design variants, the paper_reproduction
 // start (L1 = L1_eq - Dl), degrees -> radians and the solver options.
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "convert/field_paths.h"
 #include "convert/scenario_conversion.h"
@@ -64,8 +64,12 @@ TEST(Presets, PaperReproductionUsesTheStatedEquivalentInertia) {
 }
 
 TEST(Presets, PaperReproductionStartsTheSpringsDeltaLShort) {
-  EXPECT_EQ(Resolve(R"({"preset": "paper_reproduction", "model": {"delta_l_m": 1e-4}})").initial.l1_offset, -1e-4);
-  EXPECT_EQ(Resolve(R"({"preset": "paper_reproduction", "model": {"delta_l_m": -1e-4}})").initial.l1_offset, 1e-4);
+  EXPECT_EQ(Resolve(R"({"preset": "paper_reproduction", "model": {"delta_l_m": 1e-4}})")
+                .initial.l1_offset,
+            -1e-4);
+  EXPECT_EQ(Resolve(R"({"preset": "paper_reproduction", "model": {"delta_l_m": -1e-4}})")
+                .initial.l1_offset,
+            1e-4);
   // An explicit offset adds to the shift.
   EXPECT_DOUBLE_EQ(Resolve(R"({"preset": "paper_reproduction", "model": {"delta_l_m": 1e-4},
                               "initial": {"equilibrium": {"l1_offset_m": 3e-5}}})")
@@ -78,9 +82,11 @@ TEST(Presets, PaperReproductionStartsTheSpringsDeltaLShort) {
             0.0);
   // As printed: no shift unless asked for.
   EXPECT_EQ(Resolve(R"({"model": {"delta_l_m": 1e-4}})").initial.l1_offset, 0.0);
-  EXPECT_EQ(Resolve(R"({"model": {"delta_l_m": 1e-4}, "initial": {"equilibrium": {"start_short_by_delta_l": true}}})")
-                .initial.l1_offset,
-            -1e-4);
+  EXPECT_EQ(
+      Resolve(
+          R"({"model": {"delta_l_m": 1e-4}, "initial": {"equilibrium": {"start_short_by_delta_l": true}}})")
+          .initial.l1_offset,
+      -1e-4);
   // An explicit state is taken as given.
   const Scenario e = Resolve(R"({"preset": "paper_reproduction", "model": {"delta_l_m": 1e-4},
                                  "initial": {"explicit_state": {"phi1_dot_rad_s": 0.5}}})");
@@ -109,12 +115,14 @@ TEST(DampingFactor, ConvertedWithEachMembersOwnStiffnessAndThePlateMass) {
 TEST(DampingFactor, DefaultDStaysWhenTheStiffnessChanges) {
   // D = 0.1 is the default, so a softer member gets a smaller beta.
   const Scenario s = Resolve(R"({"model": {"stiffness_n_per_m": 1e8}})");
-  for (const LinkParameters& l : s.parameters.links) EXPECT_NEAR(l.viscosity, 63245.55320336759, 1e-8);
+  for (const LinkParameters& l : s.parameters.links)
+    EXPECT_NEAR(l.viscosity, 63245.55320336759, 1e-8);
   Result<double> d = GetScenarioNumber(v1::Scenario(), "model.damping_factor");
   ASSERT_TRUE(d.ok());
   EXPECT_NEAR(*d, 0.1, 1e-15);
   // A uniform viscosity is used as given.
-  const Scenario v = Resolve(R"({"model": {"stiffness_n_per_m": 1e8, "viscosity_n_s_per_m": 12345}})");
+  const Scenario v =
+      Resolve(R"({"model": {"stiffness_n_per_m": 1e8, "viscosity_n_s_per_m": 12345}})");
   for (const LinkParameters& l : v.parameters.links) EXPECT_EQ(l.viscosity, 12345.0);
 }
 
@@ -125,13 +133,15 @@ TEST(DesignVariant, AppliedAfterTheOverrides) {
   EXPECT_EQ(s.parameters.links[2].length, 1.0);
   EXPECT_EQ(s.parameters.b1, 0.5);
   EXPECT_EQ(s.parameters.b2, 1.5);
-  const Scenario o = Resolve(R"({"model": {"delta_l_m": 1e-4, "link2": {"length_m": 1.2}, "plate": {"b1_m": 2}}})");
+  const Scenario o = Resolve(
+      R"({"model": {"delta_l_m": 1e-4, "link2": {"length_m": 1.2}, "plate": {"b1_m": 2}}})");
   EXPECT_DOUBLE_EQ(o.parameters.links[1].length, 1.2001);
   EXPECT_EQ(o.parameters.b1, 2.0);
 }
 
 TEST(Overrides, HingeAndPlateValuesWinOverUniformOnes) {
-  const Scenario s = Resolve(R"({"model": {"friction_radius_m": 0.05, "friction_torque_nm": 100, "gravity_m_s2": 9.80665,
+  const Scenario s = Resolve(
+      R"({"model": {"friction_radius_m": 0.05, "friction_torque_nm": 100, "gravity_m_s2": 9.80665,
       "hinge4": {"friction_radius_m": 0.01}, "hinge6": {"friction_torque_nm": 20},
       "plate": {"inertia_kg_m2": 1000, "b3_m": 0.8, "b4_m": -0.2},
       "link3": {"mass_kg": 7, "inertia_kg_m2": 0.5, "com_distance_m": 0.4}}})");
@@ -150,19 +160,21 @@ TEST(Overrides, HingeAndPlateValuesWinOverUniformOnes) {
 }
 
 TEST(InitialCondition, DegreesBecomeRadians) {
-  const Scenario s =
-      Resolve(R"({"initial": {"equilibrium": {"phi1_deg": 25, "phi7_offset_deg": 0.5, "l1_offset_m": 1e-5}}})");
+  const Scenario s = Resolve(
+      R"({"initial": {"equilibrium": {"phi1_deg": 25, "phi7_offset_deg": 0.5, "l1_offset_m": 1e-5}}})");
   EXPECT_NEAR(s.initial.phi1_0, 25.0 * kPi / 180.0, 1e-15);
   EXPECT_NEAR(s.initial.phi7_offset, 0.5 * kPi / 180.0, 1e-17);
   EXPECT_EQ(s.initial.l1_offset, 1e-5);
-  const Scenario e = Resolve(R"({"initial": {"explicit_state": {"phi1_deg": -20, "l1_m": 1.001, "phi7_deg": 2,
+  const Scenario e =
+      Resolve(R"({"initial": {"explicit_state": {"phi1_deg": -20, "l1_m": 1.001, "phi7_deg": 2,
       "phi1_dot_rad_s": 0.1, "l1_dot_m_s": -0.01, "phi7_dot_rad_s": 0.02}}})");
   EXPECT_EQ(e.initial.kind, InitialCondition::Kind::kExplicit);
   EXPECT_NEAR(e.initial.position[0], -20.0 * kPi / 180.0, 1e-15);
   EXPECT_EQ(e.initial.position[1], 1.001);
   EXPECT_NEAR(e.initial.position[2], 2.0 * kPi / 180.0, 1e-16);
   EXPECT_EQ(e.initial.velocity, Vector3(0.1, -0.01, 0.02));
-  const Scenario pushed = Resolve(R"({"initial": {"equilibrium": {"phi1_dot_rad_s": 0.3, "l1_dot_m_s": 1e-4,
+  const Scenario pushed =
+      Resolve(R"({"initial": {"equilibrium": {"phi1_dot_rad_s": 0.3, "l1_dot_m_s": 1e-4,
       "phi7_dot_rad_s": -0.01}}})");
   EXPECT_EQ(pushed.initial.kind, InitialCondition::Kind::kEquilibrium);
   EXPECT_EQ(pushed.initial.velocity, Vector3(0.3, 1e-4, -0.01));

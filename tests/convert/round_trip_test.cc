@@ -2,11 +2,11 @@
 // solver scenario bit for bit: ResolveScenario(ToMessage(s)) == s. Checked on
 // random valid messages (random presets, overrides, damping given either way,
 // both initial-condition kinds, all solver options) and through JSON.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "convert/angles.h"
 #include "convert/scenario_conversion.h"
@@ -109,7 +109,9 @@ class RandomScenarios {
 
  private:
   bool Coin() { return std::bernoulli_distribution(0.5)(rng_); }
-  double Uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
+  double Uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng_);
+  }
   int Integer(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng_); }
 
   std::mt19937 rng_;
@@ -145,7 +147,8 @@ TEST(RoundTrip, ResolveOfToMessageIsTheSameScenario) {
 }
 
 TEST(RoundTrip, EveryFieldIsExplicit) {
-  const v1::Scenario m = ToMessage(testing::Resolve(R"({"preset": "paper_reproduction", "model": {"delta_l_m": 1e-4,
+  const v1::Scenario m =
+      ToMessage(testing::Resolve(R"({"preset": "paper_reproduction", "model": {"delta_l_m": 1e-4,
       "damping_factor": 0.2, "link2": {"stiffness_n_per_m": 1e8}}})"));
   const v1::Model& model = m.model();
   EXPECT_TRUE(model.has_delta_l_m());
@@ -158,9 +161,9 @@ TEST(RoundTrip, EveryFieldIsExplicit) {
   EXPECT_FALSE(model.has_viscosity_n_s_per_m());
   EXPECT_TRUE(model.has_friction_radius_m());
   // Reflection: every field of the plate, links (but damping_factor) and hinges is set.
-  const google::protobuf::Message* members[] = {&model.plate(),  &model.link1(),  &model.link2(),  &model.link3(),
-                                                &model.hinge1(), &model.hinge2(), &model.hinge3(), &model.hinge4(),
-                                                &model.hinge5(), &model.hinge6()};
+  const google::protobuf::Message* members[] = {
+      &model.plate(),  &model.link1(),  &model.link2(),  &model.link3(),  &model.hinge1(),
+      &model.hinge2(), &model.hinge3(), &model.hinge4(), &model.hinge5(), &model.hinge6()};
   for (const google::protobuf::Message* member : members) {
     const auto& type = *member->GetDescriptor();
     for (int f = 0; f < type.field_count(); ++f) {
@@ -173,8 +176,9 @@ TEST(RoundTrip, EveryFieldIsExplicit) {
   EXPECT_NEAR(model.link2().viscosity_n_s_per_m(), 2 * 0.2 * std::sqrt(3 * 1e8 * 3000.0) / 3, 1e-8);
   ASSERT_TRUE(m.initial().has_equilibrium());
   const v1::Equilibrium& e = m.initial().equilibrium();
-  EXPECT_TRUE(e.has_phi1_deg() && e.has_l1_offset_m() && e.has_phi7_offset_deg() && e.has_start_short_by_delta_l() &&
-              e.has_phi1_dot_rad_s() && e.has_l1_dot_m_s() && e.has_phi7_dot_rad_s());
+  EXPECT_TRUE(e.has_phi1_deg() && e.has_l1_offset_m() && e.has_phi7_offset_deg() &&
+              e.has_start_short_by_delta_l() && e.has_phi1_dot_rad_s() && e.has_l1_dot_m_s() &&
+              e.has_phi7_dot_rad_s());
   EXPECT_EQ(e.phi1_deg(), -30.0);  // printed as typed, not -29.999999999999996
   EXPECT_EQ(e.l1_offset_m(), -1e-4);
   EXPECT_FALSE(e.start_short_by_delta_l());
@@ -186,7 +190,8 @@ TEST(RoundTrip, EveryFieldIsExplicit) {
               o.has_relative_tolerance() && o.has_absolute_tolerance() && o.has_max_step_s() &&
               o.has_min_step_s());
   EXPECT_EQ(m.stop().kind(), v1::STOP_FIRST_SEMICYCLE);
-  EXPECT_TRUE(m.stop().has_semicycles() && m.stop().has_final_time_s() && m.stop().has_max_time_s());
+  EXPECT_TRUE(m.stop().has_semicycles() && m.stop().has_final_time_s() &&
+              m.stop().has_max_time_s());
 }
 
 TEST(RoundTrip, ExplicitStateFromSolverStruct) {
@@ -215,7 +220,8 @@ TEST(RoundTrip, ArbitraryRadiansComeBackWithinOneUlp) {
   for (int i = 0; i < 2000; ++i) {
     const double radians = angle(rng);
     const double back = DegreesToRadians(RadiansToDegrees(radians));
-    EXPECT_LE(std::abs(back - radians), std::nextafter(std::abs(radians), 10.0) - std::abs(radians)) << radians;
+    EXPECT_LE(std::abs(back - radians), std::nextafter(std::abs(radians), 10.0) - std::abs(radians))
+        << radians;
     exact += back == radians;
     // Values that did come from degrees always return exactly.
     const double from_degrees = DegreesToRadians(angle(rng) * 60.0);

@@ -10,7 +10,8 @@ void ExpectClose(double a, double b, double relative, const std::string& what) {
   if (relative == 0.0) {
     EXPECT_EQ(a, b) << what;
   } else {
-    EXPECT_LE(std::abs(a - b), relative * std::max(std::abs(a), std::abs(b))) << what << ": " << a << " vs " << b;
+    EXPECT_LE(std::abs(a - b), relative * std::max(std::abs(a), std::abs(b)))
+        << what << ": " << a << " vs " << b;
   }
 }
 
@@ -30,8 +31,10 @@ void ExpectSameScenario(const Scenario& a, const Scenario& b, double relative) {
   }
   for (size_t j = 0; j < 6; ++j) {
     const std::string hinge = "hinge" + std::to_string(j + 1) + ".";
-    ExpectClose(p.hinges[j].friction_radius, q.hinges[j].friction_radius, relative, hinge + "friction_radius");
-    ExpectClose(p.hinges[j].friction_torque, q.hinges[j].friction_torque, relative, hinge + "friction_torque");
+    ExpectClose(p.hinges[j].friction_radius, q.hinges[j].friction_radius, relative,
+                hinge + "friction_radius");
+    ExpectClose(p.hinges[j].friction_torque, q.hinges[j].friction_torque, relative,
+                hinge + "friction_torque");
   }
   ExpectClose(p.plate_mass, q.plate_mass, relative, "plate_mass");
   ExpectClose(p.plate_inertia, q.plate_inertia, relative, "plate_inertia");
@@ -48,8 +51,10 @@ void ExpectSameScenario(const Scenario& a, const Scenario& b, double relative) {
   ExpectClose(i.l1_offset, j.l1_offset, relative, "initial.l1_offset");
   ExpectClose(i.phi7_offset, j.phi7_offset, relative, "initial.phi7_offset");
   for (int c = 0; c < 3; ++c) {
-    ExpectClose(i.position[c], j.position[c], relative, "initial.position[" + std::to_string(c) + "]");
-    ExpectClose(i.velocity[c], j.velocity[c], relative, "initial.velocity[" + std::to_string(c) + "]");
+    ExpectClose(i.position[c], j.position[c], relative,
+                "initial.position[" + std::to_string(c) + "]");
+    ExpectClose(i.velocity[c], j.velocity[c], relative,
+                "initial.velocity[" + std::to_string(c) + "]");
   }
 
   const SolverOptions& o = a.solver;

@@ -4,10 +4,10 @@
 // Thread safety: test-only helpers; no shared state.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <string>
 #include <string_view>
-
-#include <gtest/gtest.h>
 
 #include "convert/scenario_conversion.h"
 

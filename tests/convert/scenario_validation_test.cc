@@ -1,11 +1,11 @@
 // Invalid scenarios are rejected with InvalidArgument naming the proto field
 // path the user typed (issue 2, "Invalid scenarios"), whether the rule is a
 // message-level one, a json_util parse error or the solver's ValidateScenario.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "convert/scenario_conversion.h"
 #include "scenario_test_support.h"
@@ -39,27 +39,33 @@ const InvalidCase kInvalidCases[] = {
     // Non-finite values (JSON "NaN" / "Infinity" parse; the converter rejects them).
     {"NanStiffness", R"({"model": {"stiffness_n_per_m": "NaN"}})", "model.stiffness_n_per_m"},
     {"NanLinkLength", R"({"model": {"link2": {"length_m": "NaN"}}})", "model.link2.length_m"},
-    {"InfinitePlateMass", R"({"model": {"plate": {"mass_kg": "Infinity"}}})", "model.plate.mass_kg"},
-    {"NanPhi1", R"({"initial": {"equilibrium": {"phi1_deg": "NaN"}}})", "initial.equilibrium.phi1_deg"},
+    {"InfinitePlateMass", R"({"model": {"plate": {"mass_kg": "Infinity"}}})",
+     "model.plate.mass_kg"},
+    {"NanPhi1", R"({"initial": {"equilibrium": {"phi1_deg": "NaN"}}})",
+     "initial.equilibrium.phi1_deg"},
     {"NanDeltaL", R"({"model": {"delta_l_m": "NaN"}})", "model.delta_l_m"},
     // Negative or zero masses and lengths.
     {"NegativePlateMass", R"({"model": {"plate": {"mass_kg": -3000}}})", "model.plate.mass_kg"},
     {"NegativeLinkMass", R"({"model": {"link3": {"mass_kg": -5}}})", "model.link3.mass_kg"},
     {"ZeroLinkLength", R"({"model": {"link2": {"length_m": 0}}})", "model.link2.length_m"},
     {"ZeroLengthThroughDeltaL", R"({"model": {"delta_l_m": -1}})", "model.delta_l_m"},
-    {"ComBeyondLink", R"({"model": {"link1": {"com_distance_m": 1.5}}})", "model.link1.com_distance_m"},
-    {"ZeroPlateInertia", R"({"model": {"plate": {"inertia_kg_m2": 0}}})", "model.plate.inertia_kg_m2"},
+    {"ComBeyondLink", R"({"model": {"link1": {"com_distance_m": 1.5}}})",
+     "model.link1.com_distance_m"},
+    {"ZeroPlateInertia", R"({"model": {"plate": {"inertia_kg_m2": 0}}})",
+     "model.plate.inertia_kg_m2"},
     // Step size.
     {"ZeroStep", R"({"solver": {"step_s": 0}})", "solver.step_s"},
     {"NegativeStep", R"({"solver": {"step_s": -0.001}})", "solver.step_s"},
     {"HugeStep", R"({"solver": {"step_s": 0.2}})", "solver.step_s"},
-    {"ZeroMinStep", R"({"solver": {"integrator": "INTEGRATOR_DORMAND_PRINCE_45", "min_step_s": 0}})",
+    {"ZeroMinStep",
+     R"({"solver": {"integrator": "INTEGRATOR_DORMAND_PRINCE_45", "min_step_s": 0}})",
      "solver.min_step_s"},
     {"MinStepAboveMaxStep",
      R"({"solver": {"integrator": "INTEGRATOR_DORMAND_PRINCE_45", "min_step_s": 2e-3, "max_step_s": 1e-3}})",
      "solver.min_step_s"},
     // Hinge spacing: b1 + b2 <= 0, directly or through Db.
-    {"HingeSpacingSumNegative", R"({"model": {"plate": {"b1_m": 0.5, "b2_m": -0.5}}})", "model.plate.b2_m"},
+    {"HingeSpacingSumNegative", R"({"model": {"plate": {"b1_m": 0.5, "b2_m": -0.5}}})",
+     "model.plate.b2_m"},
     {"HingeSpacingSumZero", R"({"model": {"plate": {"b1_m": 0, "b2_m": 0}}})", "model.plate.b1_m"},
     {"HingeSpacingThroughDeltaB", R"({"model": {"delta_b_m": 1}})", "model.delta_b_m"},
     // Names.
@@ -70,34 +76,44 @@ const InvalidCase kInvalidCases[] = {
     {"FractionalUint", R"({"stop": {"semicycles": 1.5}})", "stop.semicycles"},
     {"NotJson", R"({"model": )", "json"},
     // Viscosity and damping factor are exclusive at one level.
-    {"ViscosityAndDampingFactor", R"({"model": {"viscosity_n_s_per_m": 1e5, "damping_factor": 0.1}})",
-     "model.damping_factor"},
-    {"LinkViscosityAndDampingFactor", R"({"model": {"link1": {"viscosity_n_s_per_m": 1e5, "damping_factor": 0.1}}})",
+    {"ViscosityAndDampingFactor",
+     R"({"model": {"viscosity_n_s_per_m": 1e5, "damping_factor": 0.1}})", "model.damping_factor"},
+    {"LinkViscosityAndDampingFactor",
+     R"({"model": {"link1": {"viscosity_n_s_per_m": 1e5, "damping_factor": 0.1}}})",
      "model.link1.damping_factor"},
     // Uniform values are named as given, not as the member they resolve into.
-    {"NegativeUniformStiffness", R"({"model": {"stiffness_n_per_m": -1}})", "model.stiffness_n_per_m"},
+    {"NegativeUniformStiffness", R"({"model": {"stiffness_n_per_m": -1}})",
+     "model.stiffness_n_per_m"},
     {"NegativeDampingFactor", R"({"model": {"damping_factor": -0.1}})", "model.damping_factor"},
     {"NegativeFrictionTorque", R"({"model": {"hinge5": {"friction_torque_nm": -100}}})",
      "model.hinge5.friction_torque_nm"},
     {"ZeroGravity", R"({"model": {"gravity_m_s2": 0}})", "model.gravity_m_s2"},
     // Unsigned and enum fields out of range.
-    {"ZeroFrictionIterations", R"({"solver": {"friction_max_iterations": 0}})", "solver.friction_max_iterations"},
+    {"ZeroFrictionIterations", R"({"solver": {"friction_max_iterations": 0}})",
+     "solver.friction_max_iterations"},
     {"TooManyFrictionIterations", R"({"solver": {"friction_max_iterations": 10001}})",
      "solver.friction_max_iterations"},
-    {"NegativeUint", R"({"solver": {"friction_max_iterations": -1}})", "solver.friction_max_iterations"},
-    {"TooManySemicycles", R"({"stop": {"kind": "STOP_SEMICYCLES", "semicycles": 1001}})", "stop.semicycles"},
+    {"NegativeUint", R"({"solver": {"friction_max_iterations": -1}})",
+     "solver.friction_max_iterations"},
+    {"TooManySemicycles", R"({"stop": {"kind": "STOP_SEMICYCLES", "semicycles": 1001}})",
+     "stop.semicycles"},
     {"UnknownFrictionMethod", R"({"solver": {"friction_method": 7}})", "solver.friction_method"},
     {"UnknownEnumName", R"({"solver": {"integrator": "EULER"}})", "solver.integrator"},
     // Initial condition.
-    {"RightAnglePhi1", R"({"initial": {"equilibrium": {"phi1_deg": 90}}})", "initial.equilibrium.phi1_deg"},
-    {"ExplicitL1FarFromLength", R"({"initial": {"explicit_state": {"l1_m": 1.5}}})", "initial.explicit_state.l1_m"},
-    {"StartShortBeyondTenPercent", R"({"preset": "paper_reproduction", "model": {"delta_l_m": 0.2}})",
-     "model.delta_l_m"},
-    {"ZeroFinalTime", R"({"stop": {"kind": "STOP_FINAL_TIME", "final_time_s": 0}})", "stop.final_time_s"},
+    {"RightAnglePhi1", R"({"initial": {"equilibrium": {"phi1_deg": 90}}})",
+     "initial.equilibrium.phi1_deg"},
+    {"ExplicitL1FarFromLength", R"({"initial": {"explicit_state": {"l1_m": 1.5}}})",
+     "initial.explicit_state.l1_m"},
+    {"StartShortBeyondTenPercent",
+     R"({"preset": "paper_reproduction", "model": {"delta_l_m": 0.2}})", "model.delta_l_m"},
+    {"ZeroFinalTime", R"({"stop": {"kind": "STOP_FINAL_TIME", "final_time_s": 0}})",
+     "stop.final_time_s"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Cases, InvalidScenarioTest, ::testing::ValuesIn(kInvalidCases),
-                         [](const ::testing::TestParamInfo<InvalidCase>& param) { return param.param.name; });
+                         [](const ::testing::TestParamInfo<InvalidCase>& param) {
+                           return param.param.name;
+                         });
 
 TEST(InvalidScenario, MessageNamesFieldAndRule) {
   Result<Scenario> s = ResolveScenario(Message(R"({"solver": {"step_s": 0}})"));
@@ -119,16 +135,21 @@ TEST(InvalidScenario, NanSetProgrammaticallyIsRejected) {
   m.mutable_model()->mutable_link1()->set_inertia_kg_m2(std::numeric_limits<double>::quiet_NaN());
   EXPECT_EQ(RejectedField(m), "model.link1.inertia_kg_m2");
   m.Clear();
-  m.mutable_initial()->mutable_explicit_state()->set_phi7_dot_rad_s(std::numeric_limits<double>::infinity());
+  m.mutable_initial()->mutable_explicit_state()->set_phi7_dot_rad_s(
+      std::numeric_limits<double>::infinity());
   EXPECT_EQ(RejectedField(m), "initial.explicit_state.phi7_dot_rad_s");
 }
 
 TEST(ValidScenario, OverridesAcrossLevelsAreNotConflicts) {
   // A member's own viscosity overrides the model's damping factor (and vice versa).
-  EXPECT_TRUE(ResolveScenario(Message(R"({"model": {"damping_factor": 0.2, "link2": {"viscosity_n_s_per_m": 5e4}}})"))
-                  .ok());
-  EXPECT_TRUE(ResolveScenario(Message(R"({"model": {"viscosity_n_s_per_m": 5e4, "link3": {"damping_factor": 0.3}}})"))
-                  .ok());
+  EXPECT_TRUE(
+      ResolveScenario(
+          Message(R"({"model": {"damping_factor": 0.2, "link2": {"viscosity_n_s_per_m": 5e4}}})"))
+          .ok());
+  EXPECT_TRUE(
+      ResolveScenario(
+          Message(R"({"model": {"viscosity_n_s_per_m": 5e4, "link3": {"damping_factor": 0.3}}})"))
+          .ok());
   EXPECT_TRUE(ResolveScenario(v1::Scenario()).ok());
   EXPECT_TRUE(ResolveScenario(Message(R"({"preset": "paper_reproduction"})")).ok());
   // camelCase JSON names are accepted too (proto3 JSON mapping).

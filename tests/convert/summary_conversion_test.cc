@@ -1,8 +1,8 @@
 // ToMessage(Summary): every field filled, radians -> `_deg`, channel names from
 // the solver's channel table, statuses mapped one to one.
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "convert/scenario_conversion.h"
 
@@ -166,10 +166,10 @@ TEST(SummaryConversion, JsonUsesProtoFieldNamesAndPrintsZeros) {
   s.status = RunStatus::kTimeLimit;
   const std::string json = ToJson(ToMessage(s), false);
   EXPECT_NE(json.find("\"status\":\"RUN_STATUS_TIME_LIMIT\""), std::string::npos) << json;
-  EXPECT_NE(json.find("\"tau_s\":0"), std::string::npos) << json;             // zero printed
-  EXPECT_NE(json.find("\"phi1_tau_deg\":0"), std::string::npos) << json;      // snake_case
-  EXPECT_EQ(json.find('\n'), std::string::npos);                              // compact
-  EXPECT_NE(ToJson(ToMessage(s), true).find('\n'), std::string::npos);        // pretty
+  EXPECT_NE(json.find("\"tau_s\":0"), std::string::npos) << json;         // zero printed
+  EXPECT_NE(json.find("\"phi1_tau_deg\":0"), std::string::npos) << json;  // snake_case
+  EXPECT_EQ(json.find('\n'), std::string::npos);                          // compact
+  EXPECT_NE(ToJson(ToMessage(s), true).find('\n'), std::string::npos);    // pretty
 }
 
 }  // namespace

@@ -105,13 +105,15 @@ TEST_F(CancelTest, StalledReaderParksTheProducerAndStillGetsEverySample) {
   // Stop reading. The producer fills the transport's window and the bounded
   // queue, parks, and hands its worker back.
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-  while (service::StreamGauges::parks.load() == parks_before && std::chrono::steady_clock::now() < until) {
+  while (service::StreamGauges::parks.load() == parks_before &&
+         std::chrono::steady_clock::now() < until) {
     std::this_thread::sleep_for(milliseconds(10));
   }
   EXPECT_GT(service::StreamGauges::parks.load(), parks_before) << "the producer never parked";
   EXPECT_TRUE(server_->WaitUntilIdle(std::chrono::seconds(5)));
   const int64_t queued = service::StreamGauges::queued_messages.load();
-  EXPECT_LE(queued, static_cast<int64_t>(server_->server().environment().stream_queue_messages) + 2);
+  EXPECT_LE(queued,
+            static_cast<int64_t>(server_->server().environment().stream_queue_messages) + 2);
   EXPECT_LT(service::StreamGauges::queued_bytes.load(), 8 << 20);
 
   // Resume reading: the rest arrives, recomputed and skipped, without a gap.
@@ -132,7 +134,8 @@ TEST_F(CancelTest, StalledReaderParksTheProducerAndStillGetsEverySample) {
   ASSERT_EQ(next, reference.samples.size());
   for (size_t c : {size_t{kTime}, size_t{kPhi1}, size_t{kN2}}) {
     for (size_t i = 0; i < next; ++i) {
-      ASSERT_EQ(std::memcmp(&columns[c][i], &reference.samples[i][c], sizeof(double)), 0) << c << " " << i;
+      ASSERT_EQ(std::memcmp(&columns[c][i], &reference.samples[i][c], sizeof(double)), 0)
+          << c << " " << i;
     }
   }
 }
@@ -194,7 +197,8 @@ TEST(ConcurrencyTest, ThirtyTwoStreamingClientsAndASweep) {
   }
   for (std::thread& t : clients) t.join();
   sweeper.join();
-  for (int i = 0; i < kClients; ++i) EXPECT_EQ(failures[static_cast<size_t>(i)], "") << "client " << i;
+  for (int i = 0; i < kClients; ++i)
+    EXPECT_EQ(failures[static_cast<size_t>(i)], "") << "client " << i;
 
   ASSERT_TRUE(sweep_status.ok()) << sweep_status.error_message();
   std::vector<int> seen(20, 0);
@@ -209,7 +213,8 @@ TEST(ConcurrencyTest, ThirtyTwoStreamingClientsAndASweep) {
     EXPECT_NEAR(damping, 0.01 + (0.3 - 0.01) * static_cast<double>(index) / 19, 1e-15);
     v1::Scenario expected = sweep.sweep().base();
     expected.mutable_model()->set_damping_factor(damping);
-    EXPECT_TRUE(SameSummary(r.point().summary(), convert::ToMessage(RunInLibrary(expected).summary)))
+    EXPECT_TRUE(
+        SameSummary(r.point().summary(), convert::ToMessage(RunInLibrary(expected).summary)))
         << "point " << index;
   }
   for (int n : seen) EXPECT_EQ(n, 1);

@@ -3,7 +3,6 @@
 #include "service/cpu_budget.h"
 
 #include <gtest/gtest.h>
-
 #include <sched.h>
 
 #include <thread>
@@ -16,7 +15,7 @@ TEST(CpuBudget, CgroupV2CpuMax) {
   EXPECT_DOUBLE_EQ(*CgroupV2CpuLimit("150000 100000\n"), 1.5);
   EXPECT_DOUBLE_EQ(*CgroupV2CpuLimit("50000 100000"), 0.5);
   EXPECT_DOUBLE_EQ(*CgroupV2CpuLimit("400000 100000"), 4.0);
-  EXPECT_FALSE(CgroupV2CpuLimit("").has_value());          // no file
+  EXPECT_FALSE(CgroupV2CpuLimit("").has_value());  // no file
   EXPECT_FALSE(CgroupV2CpuLimit("garbage").has_value());
   EXPECT_FALSE(CgroupV2CpuLimit("100000 0").has_value());  // no period: no limit, not a crash
 }

@@ -27,7 +27,8 @@ class ErrorsTest : public ::testing::Test {
 };
 InProcessServer* ErrorsTest::server_ = nullptr;
 
-grpc::Status Evaluate(const v1::EvaluateRequest& request, v1::EvaluateResponse* response = nullptr) {
+grpc::Status Evaluate(const v1::EvaluateRequest& request,
+                      v1::EvaluateResponse* response = nullptr) {
   v1::EvaluateResponse local;
   grpc::ClientContext context;
   return ErrorsTest::server_->sim().Evaluate(&context, request, response ? response : &local);
@@ -49,7 +50,8 @@ TEST_F(ErrorsTest, InvalidScenarioFieldIsNamedWithTheRequestPrefix) {
   request.mutable_scenario()->mutable_model()->set_stiffness_n_per_m(-1);
   const StreamRecord stream = ReadSimulate(server_->sim(), request);
   ExpectBadRequest(stream.status, "scenario.model.stiffness_n_per_m");
-  EXPECT_NE(stream.status.error_message().find("> 0"), std::string::npos) << stream.status.error_message();
+  EXPECT_NE(stream.status.error_message().find("> 0"), std::string::npos)
+      << stream.status.error_message();
   EXPECT_FALSE(stream.header.has_value());
 
   v1::EvaluateRequest evaluate;
@@ -86,7 +88,8 @@ TEST_F(ErrorsTest, InvalidSweeps) {
   axis->mutable_list()->add_values(-5);  // point 1 is invalid
   const grpc::Status bad_value = Sweep(request);
   ExpectBadRequest(bad_value, "sweep.axes[0]");
-  EXPECT_NE(bad_value.error_message().find("point 1"), std::string::npos) << bad_value.error_message();
+  EXPECT_NE(bad_value.error_message().find("point 1"), std::string::npos)
+      << bad_value.error_message();
 
   axis->clear_list();
   axis->mutable_log()->set_start(0);

@@ -16,8 +16,8 @@ v1::SubmitJobRequest SweepJob(const std::string& request_id, int points, double 
   v1::SubmitJobRequest request;
   request.set_request_id(request_id);
   request.set_label("label-" + request_id);
-  *request.mutable_sweep() =
-      LinearSweep(ScenarioMessage(final_time), "stiffness", 1e8, 6e8, static_cast<uint32_t>(points));
+  *request.mutable_sweep() = LinearSweep(ScenarioMessage(final_time), "stiffness", 1e8, 6e8,
+                                         static_cast<uint32_t>(points));
   return request;
 }
 

@@ -37,7 +37,8 @@ TEST(ServerProcessTest, InProcessServerHasHealthAndReflectionToo) {
   InProcessServer server;
   EXPECT_EQ(HealthStatus(server.stubs().channel), 1);
   std::vector<std::string> services = ReflectedServices(server.stubs().channel);
-  EXPECT_NE(std::find(services.begin(), services.end(), "swingplate.v1.SimulationService"), services.end());
+  EXPECT_NE(std::find(services.begin(), services.end(), "swingplate.v1.SimulationService"),
+            services.end());
 }
 
 TEST(ServerProcessTest, SigtermReportsNotServingFinishesCallsAndExitsZero) {
@@ -74,9 +75,10 @@ TEST(ServerProcessTest, SigtermReportsNotServingFinishesCallsAndExitsZero) {
 TEST(ServerProcessTest, TlsWithCertificateAndKeyFiles) {
   TempDir dir;
   const std::string cert = dir.File("cert.pem"), key = dir.File("key.pem");
-  const std::string command = "openssl req -x509 -newkey rsa:2048 -nodes -days 1 -subj /CN=localhost "
-                              "-addext subjectAltName=DNS:localhost,IP:127.0.0.1 -keyout " +
-                              key + " -out " + cert + " > /dev/null 2>&1";
+  const std::string command =
+      "openssl req -x509 -newkey rsa:2048 -nodes -days 1 -subj /CN=localhost "
+      "-addext subjectAltName=DNS:localhost,IP:127.0.0.1 -keyout " +
+      key + " -out " + cert + " > /dev/null 2>&1";
   if (std::system(command.c_str()) != 0) GTEST_SKIP() << "openssl could not make a certificate";
   ChildServer child({"--db", dir.File("jobs.sqlite"), "--tls-cert", cert, "--tls-key", key});
   std::ifstream in(cert);
@@ -96,7 +98,8 @@ TEST(ServerProcessTest, TlsWithCertificateAndKeyFiles) {
   // A plaintext client cannot talk to it.
   grpc::ClientContext c2;
   c2.set_deadline(std::chrono::system_clock::now() + seconds(5));
-  EXPECT_FALSE(v1::SimulationService::NewStub(Connect(child.port()))->GetModelInfo(&c2, {}, &info).ok());
+  EXPECT_FALSE(
+      v1::SimulationService::NewStub(Connect(child.port()))->GetModelInfo(&c2, {}, &info).ok());
 }
 
 v1::SubmitJobRequest SlowSweepJob(const std::string& id, int points) {
@@ -104,7 +107,8 @@ v1::SubmitJobRequest SlowSweepJob(const std::string& id, int points) {
   request.set_request_id(id);
   v1::Scenario base = ScenarioMessage(30);  // 30,000 frictionless steps per point
   base.mutable_model()->set_friction_radius_m(0);
-  *request.mutable_sweep() = LinearSweep(base, "stiffness", 1e8, 6e8, static_cast<uint32_t>(points));
+  *request.mutable_sweep() =
+      LinearSweep(base, "stiffness", 1e8, 6e8, static_cast<uint32_t>(points));
   return request;
 }
 
@@ -187,7 +191,8 @@ TEST(ServerProcessTest, JobsSurviveKillMinus9AndRestart) {
     for (uint64_t i : {uint64_t{0}, uint64_t{23}}) {
       v1::Scenario expected = SlowSweepJob("x", 24).sweep().base();
       expected.mutable_model()->set_stiffness_n_per_m(results.at(i).parameters(0).value());
-      EXPECT_TRUE(SameSummary(results.at(i).summary(), convert::ToMessage(RunInLibrary(expected).summary)));
+      EXPECT_TRUE(
+          SameSummary(results.at(i).summary(), convert::ToMessage(RunInLibrary(expected).summary)));
     }
   }
 }

@@ -171,8 +171,8 @@ v1::Scenario ScenarioMessage(double final_time_s, const std::string& preset) {
   return s;
 }
 
-v1::SweepSpec LinearSweep(const v1::Scenario& base, const std::string& field, double start, double stop,
-                          uint32_t count) {
+v1::SweepSpec LinearSweep(const v1::Scenario& base, const std::string& field, double start,
+                          double stop, uint32_t count) {
   v1::SweepSpec sweep;
   *sweep.mutable_base() = base;
   v1::Axis* axis = sweep.add_axes();
@@ -206,7 +206,8 @@ std::vector<std::vector<double>> StreamRecord::Columns() const {
   std::vector<std::vector<double>> columns(channels);
   for (const v1::SampleBatch& b : batches) {
     std::vector<std::vector<double>> part = DecodeBatch(b, channels);
-    for (size_t c = 0; c < channels; ++c) columns[c].insert(columns[c].end(), part[c].begin(), part[c].end());
+    for (size_t c = 0; c < channels; ++c)
+      columns[c].insert(columns[c].end(), part[c].begin(), part[c].end());
   }
   return columns;
 }
@@ -331,7 +332,8 @@ std::string ToBytes(const grpc::ByteBuffer& buffer) {
   std::vector<grpc::Slice> slices;
   std::string out;
   if (!buffer.Dump(&slices).ok()) return out;
-  for (const grpc::Slice& s : slices) out.append(reinterpret_cast<const char*>(s.begin()), s.size());
+  for (const grpc::Slice& s : slices)
+    out.append(reinterpret_cast<const char*>(s.begin()), s.size());
   return out;
 }
 
@@ -408,8 +410,8 @@ std::vector<std::string> ReflectedServices(const std::shared_ptr<grpc::Channel>&
   // ServerReflectionRequest{list_services = "*"} (field 7, a string).
   const std::string request("\x3a\x01*", 3);
   std::string reply;
-  grpc::Status s = RawBidiOnce(channel, "/grpc.reflection.v1alpha.ServerReflection/ServerReflectionInfo",
-                               request, &reply);
+  grpc::Status s = RawBidiOnce(
+      channel, "/grpc.reflection.v1alpha.ServerReflection/ServerReflectionInfo", request, &reply);
   EXPECT_TRUE(s.ok()) << s.error_message();
   std::vector<std::string> names;
   google::protobuf::UnknownFieldSet response;

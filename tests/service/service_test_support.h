@@ -88,8 +88,8 @@ class ChildServer {
 v1::Scenario ScenarioMessage(double final_time_s = 0.05, const std::string& preset = "");
 
 // A sweep of `base` with one linearly spaced axis.
-v1::SweepSpec LinearSweep(const v1::Scenario& base, const std::string& field, double start, double stop,
-                          uint32_t count);
+v1::SweepSpec LinearSweep(const v1::Scenario& base, const std::string& field, double start,
+                          double stop, uint32_t count);
 
 // A frictionless (never locking) run of about 10 million steps: far longer
 // than any test waits, within the default limits.

@@ -17,8 +17,9 @@ bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 // Expects stream column c == reference channel `channels[c]` at steps
 // first*k, (first+1)*k, ...
-void ExpectColumnsMatch(const std::vector<std::vector<double>>& columns, const std::vector<int>& channels,
-                        const ReferenceRun& reference, uint64_t decimation, uint64_t first) {
+void ExpectColumnsMatch(const std::vector<std::vector<double>>& columns,
+                        const std::vector<int>& channels, const ReferenceRun& reference,
+                        uint64_t decimation, uint64_t first) {
   ASSERT_EQ(columns.size(), channels.size());
   for (size_t c = 0; c < channels.size(); ++c) {
     for (size_t i = 0; i < columns[c].size(); ++i) {
@@ -111,11 +112,14 @@ TEST_F(SimulateTest, BatchesAreNumberedAndContiguous) {
 // samples with all 39 channels, 8192 (the maximum) with one.
 TEST_F(SimulateTest, DefaultBatchHoldsEightyKibibytesOfData) {
   v1::SimulateRequest request;
-  *request.mutable_scenario() = ScenarioMessage(9.0);  // 9001 samples: more than one batch each time
+  *request.mutable_scenario() =
+      ScenarioMessage(9.0);  // 9001 samples: more than one batch each time
   request.mutable_scenario()->mutable_model()->set_friction_radius_m(0);  // no sticking before 9 s
-  for (const auto& [channels, expected] : {std::pair<int, uint32_t>{0, 262}, {1, 8192}, {20, 512}}) {
+  for (const auto& [channels, expected] :
+       {std::pair<int, uint32_t>{0, 262}, {1, 8192}, {20, 512}}) {
     request.mutable_history()->clear_channels();
-    for (int c = 0; c < channels; ++c) request.mutable_history()->add_channels(std::string(GetChannelInfo(c).name));
+    for (int c = 0; c < channels; ++c)
+      request.mutable_history()->add_channels(std::string(GetChannelInfo(c).name));
     const StreamRecord stream = ReadSimulate(server_->sim(), request);
     ASSERT_TRUE(stream.status.ok()) << stream.status.error_message();
     ASSERT_FALSE(stream.batches.empty());
@@ -188,7 +192,8 @@ TEST_F(SimulateTest, ResumeFromSampleSendsExactlyTheRest) {
     std::vector<double> joined(all[c].begin(), all[c].begin() + 96);
     joined.insert(joined.end(), tail[c].begin(), tail[c].end());
     ASSERT_EQ(joined.size(), all[c].size());
-    for (size_t i = 0; i < joined.size(); ++i) ASSERT_TRUE(SameBits(joined[i], all[c][i])) << c << " " << i;
+    for (size_t i = 0; i < joined.size(); ++i)
+      ASSERT_TRUE(SameBits(joined[i], all[c][i])) << c << " " << i;
   }
   EXPECT_TRUE(SameSummary(*rest.summary, *full.summary));
 
@@ -266,14 +271,15 @@ TEST_F(SimulateTest, EvaluateMatchesSimulateSummaryInRequestOrder) {
     EXPECT_TRUE(SameSummary(response.results(i).summary(), *stream.summary));
   }
   // Stiffer members end the semicycle with a different phi1(tau): the order matters.
-  EXPECT_NE(response.results(0).summary().phi1_tau_deg(), response.results(2).summary().phi1_tau_deg());
+  EXPECT_NE(response.results(0).summary().phi1_tau_deg(),
+            response.results(2).summary().phi1_tau_deg());
 }
 
 TEST_F(SimulateTest, SensitivitiesByCentralDifferences) {
   v1::EvaluateRequest request;
   *request.add_scenarios() = ScenarioMessage(0.01);
   auto* sens = request.mutable_sensitivity();
-  sens->add_parameters("phi1");                       // alias of initial.equilibrium.phi1_deg
+  sens->add_parameters("phi1");  // alias of initial.equilibrium.phi1_deg
   sens->add_parameters("model.stiffness_n_per_m");
   sens->add_outputs("initial.phi1_deg");
   sens->add_outputs("initial.l1_equilibrium_m");

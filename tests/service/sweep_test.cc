@@ -140,7 +140,8 @@ TEST_F(SweepTest, ExplicitScenarioListKeepsLabels) {
   for (const v1::PointResult& p : out.points) {
     EXPECT_EQ(p.summary().label(), "run-" + std::to_string(p.index()));
     EXPECT_EQ(p.parameters_size(), 0);
-    EXPECT_NEAR(p.summary().stats().final_time_s(), 0.01 * static_cast<double>(p.index() + 1), 1e-9);
+    EXPECT_NEAR(p.summary().stats().final_time_s(), 0.01 * static_cast<double>(p.index() + 1),
+                1e-9);
   }
 }
 

@@ -58,7 +58,8 @@ long AllocationsFor(double final_time, IntegratorKind integrator, FrictionMethod
 }
 
 TEST(Allocation, NoAllocationPerStep) {
-  for (IntegratorKind integrator : {IntegratorKind::kRungeKutta4, IntegratorKind::kDormandPrince45}) {
+  for (IntegratorKind integrator :
+       {IntegratorKind::kRungeKutta4, IntegratorKind::kDormandPrince45}) {
     for (FrictionMethod method : {FrictionMethod::kFixedPoint, FrictionMethod::kNewton}) {
       // The summary's series buffers are per thread and kept between runs:
       // the first run on a thread grows them, later ones reuse them.

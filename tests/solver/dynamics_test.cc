@@ -29,7 +29,8 @@ Case MakeCase(std::mt19937& rng, const Parameters& p) {
 
 TEST(Dynamics, LagrangeAndNewtonEulerAgree) {
   std::mt19937 rng(11);
-  for (const Parameters& p : {testing::AsymmetricParameters(), PresetParameters(Preset::kAsPrinted)}) {
+  for (const Parameters& p :
+       {testing::AsymmetricParameters(), PresetParameters(Preset::kAsPrinted)}) {
     for (int trial = 0; trial < 50; ++trial) {
       const Case c = MakeCase(rng, p);
       AffineLoads lagrange, newton_euler;
@@ -65,16 +66,18 @@ TEST(Dynamics, ReactionsSatisfyEveryBodysEquilibrium) {
       const double phidd = lk.d_angle.dot(qdd) + lk.angle_acc_bias;
       const Vector2 acc = l.com_distance * (phidd * lk.w - lk.angle_rate * lk.angle_rate * lk.u);
       // Link: force balance and moment balance about its mass centre.
-      const Vector2 force_residual = l.mass * acc - ground - plate_on_link - Vector2(l.mass * p.gravity, 0.0);
+      const Vector2 force_residual =
+          l.mass * acc - ground - plate_on_link - Vector2(l.mass * p.gravity, 0.0);
       const double moment_residual = l.inertia * phidd - Cross(-l.com_distance * lk.u, ground) -
-                                     Cross((lk.length - l.com_distance) * lk.u, plate_on_link) + c.m[jg - 1] +
-                                     c.m[jp - 1];
+                                     Cross((lk.length - l.com_distance) * lk.u, plate_on_link) +
+                                     c.m[jg - 1] + c.m[jp - 1];
       EXPECT_LT(force_residual.norm(), 1e-9 * p.plate_mass * p.gravity);
       EXPECT_LT(std::abs(moment_residual), 1e-9 * p.plate_mass * p.gravity);
       plate_force -= plate_on_link;
       plate_moment += Cross(c.k.plate_hinges[i] - c.k.plate_com, -plate_on_link) + c.m[jp - 1];
       // eq 12: the member force.
-      EXPECT_NEAR(f[ForceIndexN(jp)], l.stiffness * (lk.length - l.length) + l.viscosity * lk.length_rate, 1e-6);
+      EXPECT_NEAR(f[ForceIndexN(jp)],
+                  l.stiffness * (lk.length - l.length) + l.viscosity * lk.length_rate, 1e-6);
     }
     const Vector2 plate_acc = c.k.plate_com_jacobian * qdd + c.k.plate_com_acc_bias;
     EXPECT_LT((p.plate_mass * plate_acc - plate_force).norm(), 1e-9 * p.plate_mass * p.gravity);

@@ -23,8 +23,8 @@ Scenario Conservative(double h) {
 }
 
 struct Drift {
-  double energy;        // max |E(t) - E(0)|
-  double phi1_end;      // phi1 at t = 1 s
+  double energy;    // max |E(t) - E(0)|
+  double phi1_end;  // phi1 at t = 1 s
 };
 
 Drift RunConservative(const Scenario& s) {
@@ -48,7 +48,8 @@ TEST(Energy, ConservedToRk4AccuracyWithoutDissipation) {
   // The swing carries ~1e4 J; RK4 at h = 1e-3 keeps it to a fraction of a joule.
   EXPECT_LT(d1.energy, 0.01);
   // The state's global error is fourth order: ~16-fold per halving of h.
-  const double s1 = std::abs(d1.phi1_end - reference.phi1_end), s2 = std::abs(d2.phi1_end - reference.phi1_end),
+  const double s1 = std::abs(d1.phi1_end - reference.phi1_end),
+               s2 = std::abs(d2.phi1_end - reference.phi1_end),
                s3 = std::abs(d3.phi1_end - reference.phi1_end);
   EXPECT_GT(s1 / s2, 12.0) << s1 << " " << s2;
   EXPECT_LT(s1 / s2, 20.0) << s1 << " " << s2;

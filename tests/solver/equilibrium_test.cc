@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "solver/dynamics.h"
 #include "recording_sink.h"
+#include "solver/dynamics.h"
 #include "solver/simulation.h"
 #include "test_scenarios.h"
 
@@ -17,8 +17,10 @@ namespace {
 using testing::kDeg;
 
 TEST(Equilibrium, ResidualIsAtRoundOff) {
-  for (const Parameters& p : {testing::AsymmetricParameters(), testing::PaperScenario(Preset::kAsPrinted, 5e7, 1e-4, 0.5).parameters,
-                              testing::PaperScenario(Preset::kAsPrinted, 6.5e8, -1e-4, 0.0).parameters}) {
+  for (const Parameters& p :
+       {testing::AsymmetricParameters(),
+        testing::PaperScenario(Preset::kAsPrinted, 5e7, 1e-4, 0.5).parameters,
+        testing::PaperScenario(Preset::kAsPrinted, 6.5e8, -1e-4, 0.0).parameters}) {
     for (double phi1 : {-45.0, -30.0, -5.0, 0.0, 20.0}) {
       const Result<StaticEquilibrium> eq = SolveStaticEquilibrium(p, phi1 * kDeg);
       ASSERT_TRUE(eq.ok()) << eq.status().message();
@@ -48,7 +50,8 @@ TEST(Equilibrium, HoldingForceOfTheParallelogram) {
   const Parameters p = PresetParameters(Preset::kAsPrinted);
   const Result<StaticEquilibrium> eq = SolveStaticEquilibrium(p, -30 * kDeg);
   ASSERT_TRUE(eq.ok());
-  const double expected = -(p.plate_mass + 3 * 5.0 * 0.5 / eq->l1) * p.gravity * std::tan(-30 * kDeg);
+  const double expected =
+      -(p.plate_mass + 3 * 5.0 * 0.5 / eq->l1) * p.gravity * std::tan(-30 * kDeg);
   EXPECT_NEAR(eq->force / expected, -1.0, 1e-4);
   EXPECT_NEAR(eq->phi7, 0.0, 1e-4);
 }
@@ -65,7 +68,8 @@ TEST(Equilibrium, MirrorSymmetryWithPerfectLengths) {
   const SampleValues& start = a.samples.front();
   Scenario mirrored = minus;
   mirrored.initial.kind = InitialCondition::Kind::kExplicit;
-  mirrored.initial.position = Eigen::Vector3d(-start[kPhi5], minus.parameters.links[2].length + start[kS3], -start[kPhi7]);
+  mirrored.initial.position =
+      Eigen::Vector3d(-start[kPhi5], minus.parameters.links[2].length + start[kS3], -start[kPhi7]);
   testing::RecordingSink b;
   ASSERT_TRUE(Simulate(mirrored, &b).ok());
   ASSERT_GT(b.samples.size(), 1000u);

@@ -15,13 +15,15 @@ namespace {
 using testing::PaperScenario;
 
 // States along a real trajectory, where the friction system is solved in practice.
-std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> TrajectoryStates(const Scenario& s, int every) {
+std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> TrajectoryStates(const Scenario& s,
+                                                                          int every) {
   testing::RecordingSink sink;
   EXPECT_TRUE(Simulate(s, &sink).ok());
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> states;
   for (size_t i = 1; i < sink.samples.size(); i += static_cast<size_t>(every)) {
     const SampleValues& v = sink.samples[i];
-    states.emplace_back(Eigen::Vector3d(v[kPhi1], v[kL1], v[kPhi7]), Eigen::Vector3d(v[kPhi1Dot], v[kL1Dot], v[kPhi7Dot]));
+    states.emplace_back(Eigen::Vector3d(v[kPhi1], v[kL1], v[kPhi7]),
+                        Eigen::Vector3d(v[kPhi1Dot], v[kL1Dot], v[kPhi7Dot]));
   }
   return states;
 }
@@ -56,10 +58,12 @@ TEST(Friction, FixedPointAndNewtonGiveTheSameTorques) {
         newton.Solve(loads, signs, law.torque, &b);
         ASSERT_EQ(a.outcome, FrictionOutcome::kConverged);
         ASSERT_EQ(b.outcome, FrictionOutcome::kConverged);
-        EXPECT_LT((a.torques - b.torques).cwiseAbs().maxCoeff(), 1e-10) << "r " << r << " dl " << dl;
+        EXPECT_LT((a.torques - b.torques).cwiseAbs().maxCoeff(), 1e-10)
+            << "r " << r << " dl " << dl;
         EXPECT_LE(b.iterations, 6);  // quadratic convergence
         // The solution satisfies eq 11 itself.
-        EXPECT_LT((fixed_point.Map(loads, signs, b.torques) - b.torques).cwiseAbs().maxCoeff(), 1e-10);
+        EXPECT_LT((fixed_point.Map(loads, signs, b.torques) - b.torques).cwiseAbs().maxCoeff(),
+                  1e-10);
         ++compared;
       }
       EXPECT_GT(compared, 20);
@@ -89,7 +93,8 @@ TEST(Friction, SolvingWithoutForcesChangesOnlyTheForces) {
     EXPECT_TRUE(torques_only.forces.array().isNaN().all());
     // The full solve's forces are the reactions at its torques (eq 14).
     const Vector12 reactions = loads.force0 + loads.force_gain * full.torques;
-    EXPECT_LT((full.forces - reactions).cwiseAbs().maxCoeff(), 1e-9 * reactions.cwiseAbs().maxCoeff());
+    EXPECT_LT((full.forces - reactions).cwiseAbs().maxCoeff(),
+              1e-9 * reactions.cwiseAbs().maxCoeff());
     ++compared;
   }
   EXPECT_GT(compared, 20);
@@ -121,14 +126,16 @@ TEST(Friction, FixedPointConvergesOverThePapersParameterRanges) {
       for (double r : {0.025, 0.05}) {
         for (double m0 : {0.0, 100.0}) {
           for (double d : {0.005, 0.3}) {
-            const Scenario s = PaperScenario(Preset::kPaperReproduction, c, curve[0], curve[1], d, r, m0);
+            const Scenario s =
+                PaperScenario(Preset::kPaperReproduction, c, curve[0], curve[1], d, r, m0);
             const Result<Summary> out = Simulate(s);
             ASSERT_TRUE(out.ok());
             // Locking here can only be reading 5 (the plate stopping early),
             // never a failed friction solve.
             EXPECT_NE(out->status, RunStatus::kNonConvergence) << out->message;
             if (out->status == RunStatus::kFrictionLocking) {
-              EXPECT_NE(out->message.find("before reaching the bottom"), std::string::npos) << out->message;
+              EXPECT_NE(out->message.find("before reaching the bottom"), std::string::npos)
+                  << out->message;
               EXPECT_EQ(r, 0.05);
             }
             EXPECT_LE(out->stats.max_friction_iterations, 15);
@@ -142,7 +149,8 @@ TEST(Friction, FixedPointConvergesOverThePapersParameterRanges) {
 TEST(Friction, StickingWithChatterIsReportedAsLocking) {
   // r = 0.05 m, Dl = +0.1 mm, Db = 0.5 m, c = 5.75e8: the plate comes to rest
   // at about -2.3 deg; phi1dot creeps near zero while the signs chatter.
-  const Result<Summary> out = Simulate(PaperScenario(Preset::kPaperReproduction, 5.75e8, 1e-4, 0.5, 0.1, 0.05));
+  const Result<Summary> out =
+      Simulate(PaperScenario(Preset::kPaperReproduction, 5.75e8, 1e-4, 0.5, 0.1, 0.05));
   ASSERT_TRUE(out.ok());
   EXPECT_EQ(out->status, RunStatus::kFrictionLocking) << out->message;
   EXPECT_NEAR(out->phi1_tau / testing::kDeg, -2.33, 0.05);
@@ -152,7 +160,8 @@ TEST(Friction, StickingWithChatterIsReportedAsLocking) {
 
 TEST(Friction, StoppingBeforeTheBottomIsReportedAsLocking) {
   // MODEL.md reading 5: r = 0.05 m, Dl != 0, high stiffness.
-  const Result<Summary> out = Simulate(PaperScenario(Preset::kPaperReproduction, 6.5e8, 1e-4, 0.0, 0.1, 0.05));
+  const Result<Summary> out =
+      Simulate(PaperScenario(Preset::kPaperReproduction, 6.5e8, 1e-4, 0.0, 0.1, 0.05));
   ASSERT_TRUE(out.ok());
   EXPECT_EQ(out->status, RunStatus::kFrictionLocking);
   EXPECT_LT(out->phi1_tau, 0.0);  // stopped on the starting side

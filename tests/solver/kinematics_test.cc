@@ -40,8 +40,10 @@ TEST(Kinematics, MatchesPaperEquationsOneToSeven) {
     EXPECT_NEAR(std::tan(k.links[2].angle), num5 / den5, 1e-12);
     EXPECT_NEAR(k.links[2].length * std::cos(k.links[2].angle), den5, 1e-12);
     // eqs 5, 7: the plate's mass centre.
-    EXPECT_NEAR(k.plate_com.x(), l1 * std::cos(phi1) - p.b3 * std::sin(phi7) + p.b4 * std::cos(phi7), 1e-12);
-    EXPECT_NEAR(k.plate_com.y(), l1 * std::sin(phi1) + p.b3 * std::cos(phi7) + p.b4 * std::sin(phi7), 1e-12);
+    EXPECT_NEAR(k.plate_com.x(),
+                l1 * std::cos(phi1) - p.b3 * std::sin(phi7) + p.b4 * std::cos(phi7), 1e-12);
+    EXPECT_NEAR(k.plate_com.y(),
+                l1 * std::sin(phi1) + p.b3 * std::cos(phi7) + p.b4 * std::sin(phi7), 1e-12);
   }
 }
 
@@ -56,13 +58,15 @@ TEST(Kinematics, FirstAndSecondDerivativesMatchFiniteDifferences) {
       const LinkKinematics& l = k0.links[static_cast<size_t>(i)];
       const double length_rate = (kp.links[i].length - km.links[i].length) / (2 * dt);
       const double angle_rate = (kp.links[i].angle - km.links[i].angle) / (2 * dt);
-      const double length_acc = (kp.links[i].length - 2 * l.length + km.links[i].length) / (dt * dt);
+      const double length_acc =
+          (kp.links[i].length - 2 * l.length + km.links[i].length) / (dt * dt);
       const double angle_acc = (kp.links[i].angle - 2 * l.angle + km.links[i].angle) / (dt * dt);
       EXPECT_NEAR(l.length_rate, length_rate, 1e-8) << "link " << i + 1;
       EXPECT_NEAR(l.angle_rate, angle_rate, 1e-8) << "link " << i + 1;
       EXPECT_NEAR(l.d_length.dot(s.qdot), length_rate, 1e-8);
       EXPECT_NEAR(l.d_angle.dot(s.qdot), angle_rate, 1e-8);
-      EXPECT_NEAR(l.d_length.dot(s.qddot) + l.length_acc_bias, length_acc, 2e-4) << "link " << i + 1;
+      EXPECT_NEAR(l.d_length.dot(s.qddot) + l.length_acc_bias, length_acc, 2e-4)
+          << "link " << i + 1;
       EXPECT_NEAR(l.d_angle.dot(s.qddot) + l.angle_acc_bias, angle_acc, 2e-4) << "link " << i + 1;
     }
     const Vector2 v = (kp.plate_com - km.plate_com) / (2 * dt);
@@ -92,7 +96,8 @@ TEST(Kinematics, UnitVectorsAreOrthonormal) {
 // allowed increment, at angles of either sign, and so must the kinematics.
 TEST(Kinematics, AdvancedTrigMatchesLibmToRoundOff) {
   std::mt19937 rng(7);
-  std::uniform_real_distribution<double> angle(-1.2, 1.2), step(-AngleTrig::kMaxIncrement, AngleTrig::kMaxIncrement);
+  std::uniform_real_distribution<double> angle(-1.2, 1.2),
+      step(-AngleTrig::kMaxIncrement, AngleTrig::kMaxIncrement);
   double worst = 0.0;
   for (int trial = 0; trial < 20000; ++trial) {
     const double a1 = angle(rng), a7 = 0.1 * angle(rng);
@@ -102,8 +107,10 @@ TEST(Kinematics, AdvancedTrigMatchesLibmToRoundOff) {
     const double b1 = a1 + d1, b7 = a7 + d7;
     const AngleTrig advanced = AngleTrig::Of(a1, a7).Advanced(b1 - a1, b7 - a7);
     const AngleTrig exact = AngleTrig::Of(b1, b7);
-    worst = std::max({worst, std::abs(advanced.cos_phi1 - exact.cos_phi1), std::abs(advanced.sin_phi1 - exact.sin_phi1),
-                      std::abs(advanced.cos_phi7 - exact.cos_phi7), std::abs(advanced.sin_phi7 - exact.sin_phi7)});
+    worst = std::max({worst, std::abs(advanced.cos_phi1 - exact.cos_phi1),
+                      std::abs(advanced.sin_phi1 - exact.sin_phi1),
+                      std::abs(advanced.cos_phi7 - exact.cos_phi7),
+                      std::abs(advanced.sin_phi7 - exact.sin_phi7)});
   }
   EXPECT_LT(worst, 8 * std::numeric_limits<double>::epsilon());
 
@@ -112,12 +119,14 @@ TEST(Kinematics, AdvancedTrigMatchesLibmToRoundOff) {
   const Eigen::Vector3d q0 = s.q, q1 = s.q + Eigen::Vector3d(0.01, 0.0, -0.004);
   Kinematics from_libm, from_advanced;
   EvaluateKinematics(p, q1, s.qdot, &from_libm, false);
-  EvaluateKinematics(p, q1, s.qdot, AngleTrig::Of(q0[0], q0[2]).Advanced(q1[0] - q0[0], q1[2] - q0[2]), &from_advanced,
-                     false);
+  EvaluateKinematics(p, q1, s.qdot,
+                     AngleTrig::Of(q0[0], q0[2]).Advanced(q1[0] - q0[0], q1[2] - q0[2]),
+                     &from_advanced, false);
   for (int i = 0; i < 3; ++i) {
-    EXPECT_NEAR(from_advanced.links[static_cast<size_t>(i)].length, from_libm.links[static_cast<size_t>(i)].length, 1e-15);
-    EXPECT_NEAR(from_advanced.links[static_cast<size_t>(i)].angle_rate, from_libm.links[static_cast<size_t>(i)].angle_rate,
-                1e-13);
+    EXPECT_NEAR(from_advanced.links[static_cast<size_t>(i)].length,
+                from_libm.links[static_cast<size_t>(i)].length, 1e-15);
+    EXPECT_NEAR(from_advanced.links[static_cast<size_t>(i)].angle_rate,
+                from_libm.links[static_cast<size_t>(i)].angle_rate, 1e-13);
   }
   EXPECT_LT((from_advanced.plate_com - from_libm.plate_com).norm(), 1e-15);
 }

@@ -43,7 +43,8 @@ TEST(PaperReproduction, Item3ViscosityHardlyChangesTheSwing) {
   const double phi1[] = {14.5702, 14.5705, 14.5712, 14.5666, 14.5513};
   const double phi1_dot[] = {1.2067, 1.2068, 1.2068, 1.2067, 1.2063};
   for (int i = 0; i < 5; ++i) {
-    const Summary m = RunScenario(PaperScenario(Preset::kPaperReproduction, 5e8, 1e-4, 0.0, damping[i]));
+    const Summary m =
+        RunScenario(PaperScenario(Preset::kPaperReproduction, 5e8, 1e-4, 0.0, damping[i]));
     ASSERT_EQ(m.status, RunStatus::kOk);
     EXPECT_NEAR(m.tau_last_step, tau[i], 1.0e-3 + 1e-9) << "D " << damping[i];
     EXPECT_NEAR(m.phi1_tau / kDeg, phi1[i], 0.002) << "D " << damping[i];
@@ -61,11 +62,13 @@ TEST(PaperReproduction, Item4SmoothMemberForceN2) {
   const double maximum[] = {30184.20, 30184.08, 30184.04};
   const double end_value[] = {29999.44, 29999.37, 28866.81};
   for (int i = 0; i < 3; ++i) {
-    const Summary m = RunScenario(PaperScenario(Preset::kPaperReproduction, 5e8, 1e-4, 0.0, damping[i]));
+    const Summary m =
+        RunScenario(PaperScenario(Preset::kPaperReproduction, 5e8, 1e-4, 0.0, damping[i]));
     const MemberForceAnalysis& n2 = m.members[0];
     ASSERT_TRUE(n2.has_smooth_rise) << "D " << damping[i];
     EXPECT_NEAR(n2.oscillation_end_phi1 / kDeg, end_phi1[i], 0.002) << "D " << damping[i];
-    EXPECT_NEAR(n2.oscillation_end_time / m.tau_last_step, end_fraction[i], 1.5e-3) << "D " << damping[i];
+    EXPECT_NEAR(n2.oscillation_end_time / m.tau_last_step, end_fraction[i], 1.5e-3)
+        << "D " << damping[i];
     EXPECT_NEAR(n2.oscillation_end_value, rise_start[i], 1.0) << "D " << damping[i];
     EXPECT_NEAR(n2.maximum, maximum[i], 1.0) << "D " << damping[i];
     if (i < 2) {
@@ -87,7 +90,8 @@ TEST(PaperReproduction, Item4OscillatingMemberForceN2) {
   const double max_mean[] = {30188.15, 30264.28};
   const double end_mean[] = {29999.76, 30013.11};
   for (int i = 0; i < 2; ++i) {
-    const Summary m = RunScenario(PaperScenario(Preset::kPaperReproduction, 5e8, 1e-4, 0.0, damping[i]));
+    const Summary m =
+        RunScenario(PaperScenario(Preset::kPaperReproduction, 5e8, 1e-4, 0.0, damping[i]));
     EXPECT_FALSE(m.members[0].has_smooth_rise);
     EXPECT_NEAR(m.force(kN2).min, min_value[i], 0.03 * std::abs(min_value[i]));
     EXPECT_NEAR(m.force(kN2).max, max_value[i], 0.03 * max_value[i]);
@@ -112,7 +116,8 @@ TEST(PaperReproduction, Item2Figure4Shapes) {
     double previous = 0.0;
     for (double c : stiffness) {
       const double d = DeltaPhi1(c, curve[0], curve[1]);
-      EXPECT_GE(d, previous - 0.01) << "Delta phi1 grows with c for Dl != 0 (dl " << curve[0] << ", db " << curve[1] << ")";
+      EXPECT_GE(d, previous - 0.01)
+          << "Delta phi1 grows with c for Dl != 0 (dl " << curve[0] << ", db " << curve[1] << ")";
       EXPECT_GE(d, 21.92 - 0.01);
       previous = d;
     }
@@ -128,8 +133,10 @@ TEST(PaperReproduction, Item5DoubledFrictionRadius) {
   // (before the r = 0.05 m runs lock; reading 5).
   const double curves[4][2] = {{-1e-4, 0}, {-1e-4, 0.5}, {1e-4, 0.5}, {1e-4, 0}};
   for (const auto& curve : curves) {
-    const double slope_r1 = DeltaPhi1(4.5e8, curve[0], curve[1]) - DeltaPhi1(2.25e8, curve[0], curve[1]);
-    const double slope_r2 = DeltaPhi1(4.5e8, curve[0], curve[1], 0.05) - DeltaPhi1(2.25e8, curve[0], curve[1], 0.05);
+    const double slope_r1 =
+        DeltaPhi1(4.5e8, curve[0], curve[1]) - DeltaPhi1(2.25e8, curve[0], curve[1]);
+    const double slope_r2 =
+        DeltaPhi1(4.5e8, curve[0], curve[1], 0.05) - DeltaPhi1(2.25e8, curve[0], curve[1], 0.05);
     EXPECT_NEAR(slope_r2 / slope_r1, 2.0, 0.3) << "dl " << curve[0] << " db " << curve[1];
   }
 }
@@ -138,7 +145,9 @@ TEST(PaperReproduction, Item6FrictionTermIsTheKnownDiscrepancy) {
   // The paper: M0 = 100 N m shifts every curve by 16.50 %. The model as
   // written gives about +7.8 % (MODEL.md reading 6); this pins our value.
   const double base = DeltaPhi1(5e8, 0, 0);
-  const double shifted = RunScenario(PaperScenario(Preset::kPaperReproduction, 5e8, 0, 0, 0.1, 0.025, 100.0)).delta_phi1;
+  const double shifted =
+      RunScenario(PaperScenario(Preset::kPaperReproduction, 5e8, 0, 0, 0.1, 0.025, 100.0))
+          .delta_phi1;
   EXPECT_NEAR(shifted - base, 7.8, 0.1);
 }
 

@@ -35,7 +35,9 @@ TEST(SampleSelection, DecimatesAndKeepsTheLastSample) {
   const std::vector<std::string> names = {"t", "N2"};
   std::vector<std::pair<long, std::vector<double>>> got;
   DecimatingSink sink(*ChannelSelection::FromNames(names, "c"), 10,
-                      [&](long i, std::span<const double> v) { got.push_back({i, {v.begin(), v.end()}}); });
+                      [&](long i, std::span<const double> v) {
+                        got.push_back({i, {v.begin(), v.end()}});
+                      });
   ASSERT_TRUE(Simulate(s, &sink).ok());
   sink.Flush();
   ASSERT_EQ(full.samples.size(), 102u);

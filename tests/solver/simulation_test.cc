@@ -37,7 +37,8 @@ TEST(Simulation, FirstSemicycleEndsWherePhi1DotVanishes) {
   EXPECT_NEAR(out->delta_phi1, 100.0 * (30.0 - out->phi1_tau / kDeg) / 30.0, 1e-9);
   ASSERT_EQ(sink.events.empty(), false);
   bool saw_end = false;
-  for (const Event& e : sink.events) saw_end |= e.kind == Event::Kind::kSemicycleEnd && e.time == out->tau;
+  for (const Event& e : sink.events)
+    saw_end |= e.kind == Event::Kind::kSemicycleEnd && e.time == out->tau;
   EXPECT_TRUE(saw_end);
 }
 
@@ -51,8 +52,8 @@ TEST(Simulation, SeveralSemicyclesAlternateAndDecay) {
   ASSERT_EQ(out->semicycle_end_phi1.size(), 3u);
   double previous = -30 * kDeg;
   for (double phi : out->semicycle_end_phi1) {
-    EXPECT_LT(phi * previous, 0.0);                  // alternates sides
-    EXPECT_LT(std::abs(phi), std::abs(previous));    // friction takes energy
+    EXPECT_LT(phi * previous, 0.0);                // alternates sides
+    EXPECT_LT(std::abs(phi), std::abs(previous));  // friction takes energy
     previous = phi;
   }
   EXPECT_NEAR(out->semicycle_end_times[1] - out->semicycle_end_times[0], out->tau, 0.02);
@@ -133,7 +134,8 @@ TEST(Simulation, AdaptiveStepsOverFrictionSignSwitchesAndStaysAccurate) {
   EXPECT_GE(b->stats.switch_steps, 1);
   EXPECT_LT(b->stats.switch_steps, 20);
   EXPECT_NEAR(a->phi1_tau / kDeg, b->phi1_tau / kDeg, 1e-6);
-  EXPECT_NEAR(a->max_phi1_dot, b->max_phi1_dot, 1e-6);  // the largest sample: depends on where steps land
+  EXPECT_NEAR(a->max_phi1_dot, b->max_phi1_dot,
+              1e-6);  // the largest sample: depends on where steps land
   // The counter is the adaptive integrator's; RK4 steps over switches as the paper does.
   EXPECT_EQ(a->stats.switch_steps, 0);
 }
@@ -188,7 +190,7 @@ TEST(Simulation, EquilibriumStartWithAPush) {
   const Result<Summary> a = Simulate(pushed), b = Simulate(explicit_state), r = Simulate(rest);
   ASSERT_TRUE(a.ok() && b.ok() && r.ok());
   ASSERT_EQ(a->status, RunStatus::kOk) << a->message;
-  EXPECT_EQ(a->phi1_tau, b->phi1_tau);  // bit for bit
+  EXPECT_EQ(a->phi1_tau, b->phi1_tau);               // bit for bit
   EXPECT_GT(a->phi1_tau, r->phi1_tau + 0.1 * kDeg);  // 23.96 vs 23.42 deg
   EXPECT_GT(a->max_phi1_dot, r->max_phi1_dot);
 }
@@ -257,18 +259,29 @@ TEST(Simulation, InvalidScenariosNameTheField) {
     const char* field;
   };
   const Case cases[] = {
-      {[](Scenario* s) { s->parameters.links[1].mass = std::numeric_limits<double>::quiet_NaN(); }, "model.link2.mass_kg"},
+      {[](Scenario* s) { s->parameters.links[1].mass = std::numeric_limits<double>::quiet_NaN(); },
+       "model.link2.mass_kg"},
       {[](Scenario* s) { s->parameters.plate_mass = -1; }, "model.plate.mass_kg"},
       {[](Scenario* s) { s->parameters.links[0].length = 0; }, "model.link1.length_m"},
-      {[](Scenario* s) { s->parameters.links[2].com_distance = 2.0; }, "model.link3.com_distance_m"},
+      {[](Scenario* s) { s->parameters.links[2].com_distance = 2.0; },
+       "model.link3.com_distance_m"},
       {[](Scenario* s) { s->parameters.links[0].stiffness = 0; }, "model.link1.stiffness_n_per_m"},
-      {[](Scenario* s) { s->parameters.hinges[3].friction_torque = -5; }, "model.hinge4.friction_torque_nm"},
-      {[](Scenario* s) { s->parameters.b1 = -1.5; s->parameters.b2 = 1.0; }, "model.plate.b2_m"},
+      {[](Scenario* s) { s->parameters.hinges[3].friction_torque = -5; },
+       "model.hinge4.friction_torque_nm"},
+      {[](Scenario* s) {
+         s->parameters.b1 = -1.5;
+         s->parameters.b2 = 1.0;
+       },
+       "model.plate.b2_m"},
       {[](Scenario* s) { s->solver.step = 0; }, "solver.step_s"},
       {[](Scenario* s) { s->solver.step = -1e-3; }, "solver.step_s"},
       {[](Scenario* s) { s->solver.friction_tolerance = 0; }, "solver.friction_tolerance_nm"},
       {[](Scenario* s) { s->initial.phi1_0 = 95 * kDeg; }, "initial.equilibrium.phi1_deg"},
-      {[](Scenario* s) { s->stop.kind = StopCondition::Kind::kFinalTime; s->stop.final_time = -1; }, "stop.final_time_s"},
+      {[](Scenario* s) {
+         s->stop.kind = StopCondition::Kind::kFinalTime;
+         s->stop.final_time = -1;
+       },
+       "stop.final_time_s"},
   };
   for (const Case& c : cases) {
     Scenario s = PaperScenario(Preset::kAsPrinted, 5e8, 0.0, 0.0);

@@ -3,8 +3,8 @@
 
 #include <random>
 
-#include "solver/parameters.h"
 #include "reproduction/paper_figures.h"
+#include "solver/parameters.h"
 #include "solver/scenario.h"
 
 namespace swingplate::testing {

@@ -16,7 +16,8 @@ namespace {
 constexpr const char* kUsage =
     "usage: swingplate-reproduce [--out DIR] [--points N] [--threads N] [--no-plot]\n"
     "  --out DIR     output folder (default: reproduction)\n"
-    "  --points N    stiffness values per Figure 4 curve, 5e7..6.5e8 N/m (default 25, >= 13 recommended)\n"
+    "  --points N    stiffness values per Figure 4 curve, 5e7..6.5e8 N/m (default 25, >= 13 "
+    "recommended)\n"
     "  --threads N   worker threads (default: all cores)\n"
     "  --no-plot     skip figure4.png (needs /usr/bin/python3 with matplotlib)\n";
 
@@ -29,8 +30,9 @@ bool WriteFile(const std::filesystem::path& path, const std::string& text) {
 std::filesystem::path PlotScript() {
   std::error_code ec;
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  for (const std::filesystem::path& p : {exe.parent_path() / "plot_figure4.py",
-                                         exe.parent_path() / "../share/swingplate/plot_figure4.py"}) {
+  for (const std::filesystem::path& p :
+       {exe.parent_path() / "plot_figure4.py",
+        exe.parent_path() / "../share/swingplate/plot_figure4.py"}) {
     if (std::filesystem::exists(p)) return p;
   }
   return {};
@@ -76,7 +78,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "swingplate-reproduce: --threads must be in 1..256\n");
     return 2;
   }
-  const swingplate::paper::Reproduction rep = swingplate::reproduction::ComputeReproduction(points, threads);
+  const swingplate::paper::Reproduction rep =
+      swingplate::reproduction::ComputeReproduction(points, threads);
   std::fputs(swingplate::paper::ToText(rep).c_str(), stdout);
 
   std::error_code ec;
@@ -91,13 +94,16 @@ int main(int argc, char** argv) {
   if (plot) {
     const std::filesystem::path script = PlotScript();
     if (script.empty()) {
-      std::fprintf(stderr, "swingplate-reproduce: plot_figure4.py not found; skipped figure4.png\n");
+      std::fprintf(stderr,
+                   "swingplate-reproduce: plot_figure4.py not found; skipped figure4.png\n");
       return 1;
     }
-    const std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + (out / "figure4.csv").string() + "' '" +
+    const std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" +
+                            (out / "figure4.csv").string() + "' '" +
                             (out / "figure4.png").string() + "'";
     if (std::system(cmd.c_str()) != 0) {
-      std::fprintf(stderr, "swingplate-reproduce: plotting failed (is python3-matplotlib installed?)\n");
+      std::fprintf(stderr,
+                   "swingplate-reproduce: plotting failed (is python3-matplotlib installed?)\n");
       return 1;
     }
     std::printf("wrote %s/figure4.png\n", out.c_str());

@@ -63,9 +63,12 @@ int main(int argc, char** argv) {
   app.add_option("--listen", options.listen,
                  "host:port to listen on; port 0 picks a free port (printed as LISTENING <port>)")
       ->capture_default_str();
-  app.add_option("--threads", options.threads, "worker threads for solves (0 = the CPUs this process may use, container CPU limit included)")
+  app.add_option("--threads", options.threads,
+                 "worker threads for solves (0 = the CPUs this process may use, container CPU "
+                 "limit included)")
       ->capture_default_str();
-  app.add_option("--db", options.db_path, "SQLite file for jobs and their results")->capture_default_str();
+  app.add_option("--db", options.db_path, "SQLite file for jobs and their results")
+      ->capture_default_str();
   app.add_option("--grace", grace_s, "seconds that calls in progress get to finish on SIGTERM")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
@@ -73,14 +76,17 @@ int main(int argc, char** argv) {
                  "seconds to keep serving while reporting NOT_SERVING before draining")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--log-level", log_level, "debug, info, warning, error or off")->capture_default_str();
+  app.add_option("--log-level", log_level, "debug, info, warning, error or off")
+      ->capture_default_str();
   double max_connection_age_s = 0.0;
-  app.add_option("--max-connection-age", max_connection_age_s,
-                 "seconds after which a client connection is asked to reconnect (GOAWAY; calls in flight "
-                 "finish), so long-lived clients spread over new replicas; 0 = never")
+  app.add_option(
+         "--max-connection-age", max_connection_age_s,
+         "seconds after which a client connection is asked to reconnect (GOAWAY; calls in flight "
+         "finish), so long-lived clients spread over new replicas; 0 = never")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--tls-cert", options.tls_cert_file, "PEM certificate chain (enables TLS, with --tls-key)")
+  app.add_option("--tls-cert", options.tls_cert_file,
+                 "PEM certificate chain (enables TLS, with --tls-key)")
       ->check(CLI::ExistingFile);
   app.add_option("--tls-key", options.tls_key_file, "PEM private key")->check(CLI::ExistingFile);
   auto& limits = options.limits;
@@ -93,9 +99,11 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--max-sweep-points", limits.max_sweep_points, "points of one sweep or job")
       ->capture_default_str();
-  app.add_option("--max-concurrent-jobs", limits.max_concurrent_jobs, "jobs queued or running at once")
+  app.add_option("--max-concurrent-jobs", limits.max_concurrent_jobs,
+                 "jobs queued or running at once")
       ->capture_default_str();
-  app.add_option("--max-message-bytes", limits.max_message_bytes, "largest message sent or accepted")
+  app.add_option("--max-message-bytes", limits.max_message_bytes,
+                 "largest message sent or accepted")
       ->capture_default_str()
       ->check(CLI::Range(uint64_t{64} << 10, uint64_t{INT32_MAX}));
   app.add_option("--max-scenarios-per-evaluate", limits.max_scenarios_per_evaluate,
@@ -114,7 +122,8 @@ int main(int argc, char** argv) {
   }
   swingplate::service::SetLogLevel(*level);
   TuneMalloc();
-  options.max_connection_age = std::chrono::milliseconds(static_cast<long>(max_connection_age_s * 1000));
+  options.max_connection_age =
+      std::chrono::milliseconds(static_cast<long>(max_connection_age_s * 1000));
 
   if (!InstallSignalHandlers()) {
     std::cerr << "swingplate-server: cannot install signal handlers\n";

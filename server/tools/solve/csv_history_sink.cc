@@ -23,8 +23,9 @@ Result<std::vector<int>> ParseChannelList(std::string_view list) {
     const std::string_view name = list.substr(start, comma - start);
     const std::optional<int> channel = FindChannel(name);
     if (!channel) {
-      return Status::InvalidArgument("--channels", "unknown channel \"" + std::string(name) +
-                                                       "\" (names as in the summary's ModelInfo: t, phi1, N2, ...)");
+      return Status::InvalidArgument(
+          "--channels", "unknown channel \"" + std::string(name) +
+                            "\" (names as in the summary's ModelInfo: t, phi1, N2, ...)");
     }
     channels.push_back(*channel);
     start = comma + 1;
@@ -33,14 +34,16 @@ Result<std::vector<int>> ParseChannelList(std::string_view list) {
 }
 
 CsvHistorySink::CsvHistorySink(std::FILE* out, std::vector<int> channels, long every)
-    : out_(out), channels_(std::move(channels)), every_(every < 1 ? 1 : every),
+    : out_(out),
+      channels_(std::move(channels)),
+      every_(every < 1 ? 1 : every),
       row_(channels_.size() * kMaxNumberChars + 2) {}
 
 void CsvHistorySink::WriteHeader() {
   for (size_t i = 0; i < channels_.size(); ++i) {
     const ChannelInfo& info = GetChannelInfo(channels_[i]);
-    std::fprintf(out_, "%s%.*s [%.*s]", i == 0 ? "" : ",", static_cast<int>(info.name.size()), info.name.data(),
-                 static_cast<int>(info.unit.size()), info.unit.data());
+    std::fprintf(out_, "%s%.*s [%.*s]", i == 0 ? "" : ",", static_cast<int>(info.name.size()),
+                 info.name.data(), static_cast<int>(info.unit.size()), info.unit.data());
   }
   std::fputc('\n', out_);
 }
@@ -51,7 +54,8 @@ void CsvHistorySink::OnSample(long index, const SampleValues& sample) {
   char* const end = row_.data() + row_.size();
   for (size_t i = 0; i < channels_.size(); ++i) {
     if (i != 0) *p++ = ',';
-    const int n = std::snprintf(p, static_cast<size_t>(end - p), "%.17g", sample[static_cast<size_t>(channels_[i])]);
+    const int n = std::snprintf(p, static_cast<size_t>(end - p), "%.17g",
+                                sample[static_cast<size_t>(channels_[i])]);
     if (n > 0) p += n;
   }
   *p++ = '\n';

@@ -3,11 +3,10 @@
 // Exit codes: 0 ok, 1 I/O error, 2 usage error or invalid scenario (stderr
 // names the field), 3 the run ended with a status other than RUN_STATUS_OK
 // (the summary is still printed).
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "convert/scenario_conversion.h"
 #include "solver/simulation.h"
@@ -35,16 +34,18 @@ int main(int argc, char** argv) {
   std::string history_path, channel_list;
   long every = 1;
 
-  CLI::App app{"Runs one swinging-plate scenario locally and prints its summary as JSON.\n"
-               "The scenario is the proto JSON mapping of swingplate.v1.Scenario; flags override the file.\n"
-               "Exit codes: 0 ok, 1 I/O error, 2 usage or invalid scenario, 3 run status not OK."};
+  CLI::App app{
+      "Runs one swinging-plate scenario locally and prints its summary as JSON.\n"
+      "The scenario is the proto JSON mapping of swingplate.v1.Scenario; flags override the file.\n"
+      "Exit codes: 0 ok, 1 I/O error, 2 usage or invalid scenario, 3 run status not OK."};
   app.option_defaults()->always_capture_default(false);
   app.add_option("--scenario", flags.scenario_file, "scenario JSON file (swingplate.v1.Scenario)")
       ->check(CLI::ExistingFile);
   app.add_option("--preset", flags.preset, "as_printed (default) or paper_reproduction");
   app.add_option("--label", flags.label, "free text echoed in the summary");
   app.add_option("--stiffness", flags.stiffness, "c [N/m], all members (model.stiffness_n_per_m)");
-  auto* damping = app.add_option("--damping", flags.damping, "damping factor D, all members (model.damping_factor)");
+  auto* damping = app.add_option("--damping", flags.damping,
+                                 "damping factor D, all members (model.damping_factor)");
   auto* viscosity =
       app.add_option("--viscosity", flags.viscosity, "dashpot viscosity beta [N s/m], all members");
   damping->excludes(viscosity);
@@ -53,15 +54,19 @@ int main(int argc, char** argv) {
   app.add_option("--r", flags.r, "friction radius r [m], all hinges");
   app.add_option("--m0", flags.m0, "friction torque M0 [N m], all hinges");
   app.add_option("--phi1-deg", flags.phi1_deg, "phi1(0) [deg]");
-  app.add_option("--method", flags.method, "friction solver")->check(CLI::IsMember({"fixed_point", "newton"}));
-  app.add_option("--integrator", flags.integrator, "time integrator")->check(CLI::IsMember({"rk4", "dp45"}));
+  app.add_option("--method", flags.method, "friction solver")
+      ->check(CLI::IsMember({"fixed_point", "newton"}));
+  app.add_option("--integrator", flags.integrator, "time integrator")
+      ->check(CLI::IsMember({"rk4", "dp45"}));
   app.add_option("--step", flags.step, "h [s] (RK4 step; DP45 first step)");
   app.add_option("--stop", flags.stop, "first_semicycle | semicycles:N | time:T");
-  app.add_option("--set", flags.sets, "path=value for any numeric scenario field or alias (repeatable)")
+  app.add_option("--set", flags.sets,
+                 "path=value for any numeric scenario field or alias (repeatable)")
       ->allow_extra_args(false);
   app.add_flag("--compact", compact, "print the JSON on one line");
-  app.add_flag("--print-resolved", print_resolved,
-               "print the resolved scenario (every field explicit) as JSON and exit without running");
+  app.add_flag(
+      "--print-resolved", print_resolved,
+      "print the resolved scenario (every field explicit) as JSON and exit without running");
   app.add_option("--history", history_path, "write the per-step history to this CSV file");
   app.add_option("--channels", channel_list, "history columns, comma separated (default: all)");
   app.add_option("--every", every, "history: keep every k-th step")->check(CLI::PositiveNumber);
@@ -92,7 +97,8 @@ int main(int argc, char** argv) {
   if (!history_path.empty()) {
     history = std::fopen(history_path.c_str(), "w");
     if (history == nullptr) {
-      std::cerr << "swingplate-solve: --history: cannot open \"" << history_path << "\" for writing\n";
+      std::cerr << "swingplate-solve: --history: cannot open \"" << history_path
+                << "\" for writing\n";
       return kExitUsage;
     }
   }
@@ -100,7 +106,8 @@ int main(int argc, char** argv) {
   if (history != nullptr) sink.WriteHeader();
 
   Result<Summary> summary = Simulate(*scenario, history != nullptr ? &sink : nullptr);
-  const bool history_ok = history == nullptr || (std::fflush(history) == 0 && !std::ferror(history));
+  const bool history_ok =
+      history == nullptr || (std::fflush(history) == 0 && !std::ferror(history));
   if (history != nullptr) std::fclose(history);
   if (!summary.ok()) return Fail("invalid scenario", summary.status());
 

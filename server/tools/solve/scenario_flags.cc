@@ -48,7 +48,8 @@ Status ApplyStop(const std::string& spec, v1::Scenario* message) {
     stop.set_kind(v1::STOP_FINAL_TIME);
     return convert::SetScenarioNumber(message, "stop.final_time_s", *value, "--stop");
   }
-  return Status::InvalidArgument("--stop", "expected first_semicycle, semicycles:N or time:T, got \"" + spec + "\"");
+  return Status::InvalidArgument(
+      "--stop", "expected first_semicycle, semicycles:N or time:T, got \"" + spec + "\"");
 }
 
 }  // namespace
@@ -64,12 +65,18 @@ Result<v1::Scenario> BuildScenarioMessage(const ScenarioFlags& flags) {
   if (flags.label) message.set_label(*flags.label);
 
   // An explicit initial state keeps its kind: --phi1-deg then sets its phi1.
-  const char* phi1_path =
-      message.initial().has_explicit_state() ? "initial.explicit_state.phi1_deg" : "initial.equilibrium.phi1_deg";
+  const char* phi1_path = message.initial().has_explicit_state() ? "initial.explicit_state.phi1_deg"
+                                                                 : "initial.equilibrium.phi1_deg";
   const std::pair<const std::optional<double>*, const char*> named[] = {
-      {&flags.stiffness, "stiffness"}, {&flags.damping, "damping"}, {&flags.viscosity, "viscosity"},
-      {&flags.dl, "dl"},               {&flags.db, "db"},           {&flags.r, "r"},
-      {&flags.m0, "m0"},               {&flags.phi1_deg, phi1_path}, {&flags.step, "step"},
+      {&flags.stiffness, "stiffness"},
+      {&flags.damping, "damping"},
+      {&flags.viscosity, "viscosity"},
+      {&flags.dl, "dl"},
+      {&flags.db, "db"},
+      {&flags.r, "r"},
+      {&flags.m0, "m0"},
+      {&flags.phi1_deg, phi1_path},
+      {&flags.step, "step"},
   };
   for (const auto& [value, path] : named) {
     if (!value->has_value()) continue;
@@ -101,8 +108,10 @@ Result<v1::Scenario> BuildScenarioMessage(const ScenarioFlags& flags) {
   for (const std::string& assignment : flags.sets) {
     const size_t eq = assignment.find('=');
     const std::optional<double> value =
-        eq == std::string::npos ? std::nullopt : ParseNumber(std::string_view(assignment).substr(eq + 1));
-    if (!value) return Status::InvalidArgument("--set", "expected path=number, got \"" + assignment + "\"");
+        eq == std::string::npos ? std::nullopt
+                                : ParseNumber(std::string_view(assignment).substr(eq + 1));
+    if (!value)
+      return Status::InvalidArgument("--set", "expected path=number, got \"" + assignment + "\"");
     const std::string path = assignment.substr(0, eq);
     if (Status s = convert::SetScenarioNumber(&message, path, *value, path); !s.ok()) return s;
   }

@@ -9,7 +9,7 @@
 
 #include <string>
 
-#include "common/paper/reproduction_plan.h"
+#include "paper/reproduction_plan.h"
 #include "swingplate/v1/scenario.pb.h"
 
 namespace swingplate::cli {

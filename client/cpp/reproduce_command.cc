@@ -5,7 +5,7 @@
 #include <fstream>
 #include <iostream>
 
-#include "common/paper/reproduction_report.h"
+#include "paper/reproduction_report.h"
 #include "paper_figures.h"
 #include "progress_bar.h"
 #include "sweep_runner.h"

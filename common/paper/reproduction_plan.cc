@@ -1,4 +1,4 @@
-#include "common/paper/reproduction_plan.h"
+#include "paper/reproduction_plan.h"
 
 #include <algorithm>
 #include <cmath>

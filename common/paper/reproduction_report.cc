@@ -1,4 +1,4 @@
-#include "common/paper/reproduction_report.h"
+#include "paper/reproduction_report.h"
 
 #include <cmath>
 #include <cstdio>

@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "common/paper/reproduction_plan.h"
+#include "paper/reproduction_plan.h"
 
 namespace swingplate::paper {
 

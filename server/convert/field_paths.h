@@ -15,7 +15,7 @@
 #include <utility>
 #include <vector>
 
-#include "solver/status.h"
+#include "status/status.h"
 #include "swingplate/v1/scenario.pb.h"
 
 namespace swingplate::convert {

@@ -5,7 +5,7 @@
 // Thread safety: stateless functions.
 #pragma once
 
-#include "solver/status.h"
+#include "status/status.h"
 #include "swingplate/v1/scenario.pb.h"
 
 namespace swingplate::convert {

@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-#include "solver/status.h"
+#include "status/status.h"
 
 namespace swingplate::convert {
 

@@ -24,8 +24,8 @@
 
 #include "solver/scenario.h"
 #include "solver/simulation.h"
-#include "solver/status.h"
 #include "solver/summary.h"
+#include "status/status.h"
 #include "swingplate/v1/scenario.pb.h"
 
 namespace swingplate::convert {

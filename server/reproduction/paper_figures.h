@@ -4,7 +4,7 @@
 // Thread safety: ComputeReproduction is reentrant.
 #pragma once
 
-#include "common/paper/reproduction_plan.h"
+#include "paper/reproduction_plan.h"
 #include "solver/scenario.h"
 #include "solver/summary.h"
 

@@ -18,7 +18,7 @@
 #include <utility>
 #include <vector>
 
-#include "solver/status.h"
+#include "status/status.h"
 
 namespace swingplate::service {
 

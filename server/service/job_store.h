@@ -18,7 +18,7 @@
 #include <utility>
 #include <vector>
 
-#include "solver/status.h"
+#include "status/status.h"
 #include "swingplate/v1/service.pb.h"
 
 namespace swingplate::service {

@@ -15,7 +15,7 @@
 #include <string_view>
 #include <vector>
 
-#include "solver/status.h"
+#include "status/status.h"
 
 namespace swingplate::service {
 

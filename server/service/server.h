@@ -24,7 +24,7 @@
 #include "service/service_environment.h"
 #include "service/sqlite_job_store.h"
 #include "service/worker_pool.h"
-#include "solver/status.h"
+#include "status/status.h"
 
 namespace swingplate::service {
 

@@ -10,8 +10,8 @@
 #pragma once
 
 #include "solver/parameters.h"
-#include "solver/status.h"
 #include "solver/summary.h"
+#include "status/status.h"
 
 namespace swingplate {
 

@@ -17,7 +17,7 @@
 
 #include "solver/channels.h"
 #include "solver/simulation.h"
-#include "solver/status.h"
+#include "status/status.h"
 
 namespace swingplate {
 

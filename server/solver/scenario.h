@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 
 #include "solver/parameters.h"
-#include "solver/status.h"
+#include "status/status.h"
 
 namespace swingplate {
 

@@ -12,8 +12,8 @@
 
 #include "solver/channels.h"
 #include "solver/scenario.h"
-#include "solver/status.h"
 #include "solver/summary.h"
+#include "status/status.h"
 
 namespace swingplate {
 

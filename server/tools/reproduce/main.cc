@@ -8,7 +8,7 @@
 #include <string>
 #include <thread>
 
-#include "common/paper/reproduction_report.h"
+#include "paper/reproduction_report.h"
 #include "reproduction/paper_figures.h"
 
 namespace {

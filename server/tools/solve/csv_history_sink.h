@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "solver/simulation.h"
-#include "solver/status.h"
+#include "status/status.h"
 
 namespace swingplate::solve {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/status.h"
+#include "status/status.h"
 #include "swingplate/v1/scenario.pb.h"
 
 namespace swingplate::solve {

@@ -1,5 +1,7 @@
 # Code shared by the server's libraries, its tools and the clients that depends
-# on neither the solver nor gRPC: the error values, the paper's reported figures
-# and the comparison report. Include root: common/ ("status/status.h").
+# on neither the solver nor gRPC: the error values, bounded excerpts of client
+# text, the paper's reported figures and the comparison report.
+# Include root: common/ ("status/status.h", "text/excerpt.h", "paper/...").
 add_subdirectory(status)
+add_subdirectory(text)
 add_subdirectory(paper)

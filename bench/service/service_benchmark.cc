@@ -328,7 +328,7 @@ void SweepBenchmarks(const Server& server, unsigned threads) {
 // Arguments: [simulate|evaluate|figure4|all] [host:port of an external server]
 int main(int argc, char** argv) {
   const std::string only = argc > 1 && std::string(argv[1]) != "all" ? argv[1] : "";
-  // As swingplate-server does (toolchain.md section 4).
+  // As swingplate-server does (docs/toolchain.md section 4).
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
   mallopt(M_MMAP_THRESHOLD, 8 << 20);
   sp::service::SetLogLevel(sp::service::LogLevel::kError);

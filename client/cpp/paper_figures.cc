@@ -19,7 +19,7 @@ v1::Scenario PaperScenario(const std::string& preset, double stiffness, double d
   m->set_friction_torque_nm(friction_torque);
   m->set_delta_l_m(delta_l);
   m->set_delta_b_m(delta_b);
-  // paper_reproduction starts the springs Dl short by default (MODEL.md reading 3).
+  // paper_reproduction starts the springs Dl short by default (docs/model.md reading 3).
   return s;
 }
 

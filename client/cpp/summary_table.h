@@ -1,6 +1,6 @@
 // Summary table: a Summary (and the stream header's initial state) for a
 // person reading a terminal: the semicycle, Delta phi1, the member force
-// analysis (MODEL.md reading 4), force extremes and solver statistics.
+// analysis (docs/model.md reading 4), force extremes and solver statistics.
 //
 // Thread safety: pure function.
 #pragma once

@@ -1,4 +1,4 @@
-# The paper's figures (MODEL.md "What the paper reports"): the cases to run, the
+# The paper's figures (docs/model.md "What the paper reports"): the cases to run, the
 # rows comparing printed and computed values, and the report formats. Pure
 # C++; the local tool feeds it solver results, the C++ client server results.
 add_library(swingplate_paper STATIC reproduction_plan.cc reproduction_report.cc)

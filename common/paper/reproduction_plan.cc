@@ -203,7 +203,7 @@ Reproduction ReproductionPlan::Evaluate(const std::vector<RunMeasures>& results)
   const double omean[2] = {30188.15, 30264.28}, oamp[2] = {162.22, 2167.92};
   const double emean[2] = {29999.76, 30013.11}, eamp[2] = {36.58, 917.63};
   const std::string h_note =
-      "depends on h: RK4 at h = 1e-3 damps the member modes numerically (MODEL.md)";
+      "depends on h: RK4 at h = 1e-3 damps the member modes numerically (docs/model.md)";
   for (int i = 0; i < 2; ++i) {
     const size_t id = item3_[3 + i];
     const std::string cond = "c = 5e8, Dl = +0.1 mm, D = " + std::string(i == 0 ? "0.01" : "0.005");
@@ -264,7 +264,7 @@ Reproduction ReproductionPlan::Evaluate(const std::vector<RunMeasures>& results)
       },
       "NOT reproduced: the model as written gives about +7.8 % (six hinges x 100 N m over the "
       "swing); "
-      "the paper's shift would need M0 of about 212 N m (MODEL.md reading 6)");
+      "the paper's shift would need M0 of about 212 N m (docs/model.md reading 6)");
   return rep;
 }
 

@@ -1,8 +1,8 @@
-// ReproductionPlan: every figure of MODEL.md "What the paper reports" (items
+// ReproductionPlan: every figure of docs/model.md "What the paper reports" (items
 // 1-6 and Figure 4's five curves, also with r = 0.05 m and M0 = 100 N m) as a
 // list of cases to run under both presets, and the rows that compare the
 // paper's printed values with what the runs measured, with the agreement
-// MODEL.md states. Knows no solver and no protobuf: whoever runs the cases
+// docs/model.md states. Knows no solver and no protobuf: whoever runs the cases
 // (the local tool with the solver, the C++ client through a server) hands back
 // one RunMeasures per case.
 //
@@ -44,7 +44,7 @@ struct FigureRow {
   std::string condition;  // "c = 5e8, Dl = +0.1 mm, D = 0.1"
   std::string unit;
   double paper = 0.0;
-  double tolerance = 0.0;  // MODEL.md's stated agreement (0: not a check)
+  double tolerance = 0.0;  // docs/model.md's stated agreement (0: not a check)
   double computed[kPresets] = {0.0, 0.0};
   std::string note;  // explanation of a known discrepancy, if any
   bool Within(int preset) const;

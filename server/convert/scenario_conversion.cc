@@ -116,7 +116,7 @@ InitialCondition ResolveInitial(const v1::Scenario& message, const Parameters& p
   ic.phi1_0 = DegreesToRadians(e.has_phi1_deg() ? e.phi1_deg() : kDefaultPhi1Degrees);
   ic.l1_offset = e.l1_offset_m();
   ic.phi7_offset = DegreesToRadians(e.phi7_offset_deg());
-  // MODEL.md reading 3: under paper_reproduction the springs start Dl short.
+  // docs/model.md reading 3: under paper_reproduction the springs start Dl short.
   const bool start_short = e.has_start_short_by_delta_l() ? e.start_short_by_delta_l()
                                                           : preset == Preset::kPaperReproduction;
   if (start_short) ic.l1_offset -= message.model().delta_l_m();

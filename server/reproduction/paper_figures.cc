@@ -23,7 +23,7 @@ Scenario PaperScenario(Preset preset, double c, double dl, double db, double dam
     h.friction_torque = m0;
   }
   ApplyDesignVariant(&s.parameters, dl, db);
-  if (preset == Preset::kPaperReproduction) s.initial.l1_offset = -dl;  // MODEL.md reading 3
+  if (preset == Preset::kPaperReproduction) s.initial.l1_offset = -dl;  // docs/model.md reading 3
   return s;
 }
 

@@ -3,7 +3,7 @@
 // so that sinks, CSV writers and the streaming service select and pack columns
 // without per-step allocation.
 //
-// Hinge forces (MODEL.md "Hinge forces"): for j = 1, 3, 5, N_j is the
+// Hinge forces (docs/model.md "Hinge forces"): for j = 1, 3, 5, N_j is the
 // horizontal (y) and T_j the vertical (x) component of the force the ground
 // exerts on the link; for j = 2, 4, 6 they are the components along and across
 // the link of the force the plate exerts on it (N_2k = c_k s_k + beta_k sdot_k,

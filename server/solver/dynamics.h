@@ -14,7 +14,7 @@
 //   ground forces), solved as one linear system.
 // Both must agree (tests/solver/dynamics_test.cc).
 //
-// Sign conventions (MODEL.md): M_j acts on link k as -M_{2k-1} at the ground
+// Sign conventions (docs/model.md): M_j acts on link k as -M_{2k-1} at the ground
 // hinge and -M_{2k} at the plate hinge, and as +M_{2k} on the plate.
 //
 // Thread safety: pure functions; AffineLoads is a plain value.

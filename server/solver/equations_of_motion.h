@@ -62,7 +62,7 @@ class EquationsOfMotion {
   const Evaluation& last() const { return eval_; }
 
   // Stage-level sign tracking: near the turning point the six friction signs
-  // flip in different RK stages (MODEL.md reading 4). BeginStep records the
+  // flip in different RK stages (docs/model.md reading 4). BeginStep records the
   // signs at the step's start; SignsChangedInStep tells whether any
   // evaluation since then saw different signs.
   void BeginStep() {

@@ -1,4 +1,4 @@
-// Equilibrium: the initial static state (MODEL.md "Integration, initial
+// Equilibrium: the initial static state (docs/model.md "Integration, initial
 // state"): at phi1 = phi1(0), gravity and a horizontal force F along y at S4
 // balance the members, with no friction at rest. Unknowns z = (L1, phi7, F);
 // equations: the three generalized forces vanish,

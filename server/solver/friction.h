@@ -7,7 +7,7 @@
 // velocities). Two methods:
 //   * fixed point (the paper): M[s+1] = f(M[s]) until max|M[s+1] - M[s]| <= tol;
 //   * Newton on R(M) = M - f(M) with the exact Jacobian I - df/dM.
-// Locking diagnosis (MODEL.md "Friction"): the map f is a contraction in the
+// Locking diagnosis (docs/model.md "Friction"): the map f is a contraction in the
 // max norm with constant kappa = max_j r_j |s_j| |(sum_l |G_Nj,l|, sum_l |G_Tj,l|)|_2
 // (an upper bound of its Lipschitz constant). kappa < 1 proves a unique solution. Otherwise a
 // converged solution with det(I - df/dM) <= 0 proves there is a second one (several solutions), and

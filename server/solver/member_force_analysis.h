@@ -1,5 +1,5 @@
 // MemberForceAnalysis of a member force history over the first semicycle
-// (MODEL.md reading 4).
+// (docs/model.md reading 4).
 //
 // The force first oscillates (the members' 700-900 rad/s modes excited at
 // t = 0), then, with enough damping, rises without oscillating to a maximum

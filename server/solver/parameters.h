@@ -1,4 +1,4 @@
-// Parameters: the physical model of the swinging plate (MODEL.md, paper
+// Parameters: the physical model of the swinging plate (docs/model.md, paper
 // section 4), fully resolved: one value per link and per hinge, SI units,
 // angles in radians.
 //
@@ -9,7 +9,7 @@
 //
 // Presets: kAsPrinted is the paper's section 4 exactly (J_k = 0.4167 kg m^2);
 // kPaperReproduction uses J_k = 0.714 kg m^2 so that the equivalent inertia is
-// the stated Je = 3005.892 kg m^2 (MODEL.md reading 2). The preset's initial
+// the stated Je = 3005.892 kg m^2 (docs/model.md reading 2). The preset's initial
 // condition rule (springs starting Dl short, reading 3) lives in scenario.h.
 //
 // Thread safety: plain values.

@@ -17,7 +17,7 @@ namespace swingplate {
 using Vector3 = Eigen::Matrix<double, 3, 1>;
 
 // How the state at t = 0 is chosen. Generalized coordinates q = (phi1, L1, phi7)
-// (MODEL.md "Bodies and coordinates").
+// (docs/model.md "Bodies and coordinates").
 struct InitialCondition {
   enum class Kind {
     // Static equilibrium at phi1 = phi1_0 under gravity and a horizontal force F
@@ -29,7 +29,7 @@ struct InitialCondition {
   Kind kind = Kind::kEquilibrium;
   double phi1_0 = -30.0 * 3.14159265358979323846 / 180.0;  // [rad]
   // Added to the equilibrium's L1 [m] and phi7 [rad]. The paper-reproduction
-  // preset sets l1_offset = -Dl (MODEL.md reading 3).
+  // preset sets l1_offset = -Dl (docs/model.md reading 3).
   double l1_offset = 0.0;
   double phi7_offset = 0.0;
   Vector3 position = Vector3(0.0, 1.0, 0.0);  // explicit q

@@ -235,7 +235,7 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
                            : (y[0] < 0 ? 1.0 : -1.0);
     const double phi1_start = y[0];
     int reversals = 0;
-    // Sticking (MODEL.md reading 5): with Coulomb friction a plate that comes
+    // Sticking (docs/model.md reading 5): with Coulomb friction a plate that comes
     // to rest does not reverse cleanly; phi1dot creeps near zero while the
     // friction signs chatter between RK stages. A creep below 1 % of the
     // swing's peak rate, with sign flips, held for 50 ms, is a stop.

@@ -4,7 +4,7 @@
 //
 // A sample at step n holds the state (t_n, q_n, qdot_n) and the kinetic
 // quantities (qddot, N, T, M) of the converged friction solution at that state
-// (MODEL.md). Sample 0 is t = 0.
+// (docs/model.md). Sample 0 is t = 0.
 //
 // Thread safety: Simulate() is reentrant; distinct runs may proceed on
 // different threads. A sink is called only from the thread running Simulate().

@@ -1,4 +1,4 @@
-// Summary: what one run measured (MODEL.md "Integration, initial state, what
+// Summary: what one run measured (docs/model.md "Integration, initial state, what
 // is measured" and readings 4-5), plus the run's status and solver statistics.
 //
 // Thread safety: plain values.
@@ -86,7 +86,7 @@ struct Summary {
 
   InitialState initial;
 
-  // First semicycle (MODEL.md): tau is phi1dot = 0 located by interpolation;
+  // First semicycle (docs/model.md): tau is phi1dot = 0 located by interpolation;
   // tau_last_step is the last step with phi1dot still in the swing's direction
   // (how the paper prints tau).
   bool semicycle_complete = false;

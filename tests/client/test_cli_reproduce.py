@@ -23,7 +23,7 @@ def test_reproduce_through_the_server(cli, tmp_path):
     by_quantity = {(r["item"], r["quantity"], r["condition"]): r for r in report["rows"]}
     item1 = by_quantity[("1", "phi1(tau)", "c = 5e8, Dl = 0, Db = 0, D = 0.1, r = 0.025, M0 = 0")]
     assert item1["paper"] == 23.4249 and item1["paper_reproduction"]["verdict"] == "ok"
-    # Item 6 is the known discrepancy (MODEL.md reading 6): about +7.8 % instead of 16.50 %.
+    # Item 6 is the known discrepancy (docs/model.md reading 6): about +7.8 % instead of 16.50 %.
     shift = next(r for r in report["rows"] if r["item"] == "6")
     assert 7.0 < shift["paper_reproduction"]["computed"] < 8.5 and shift["paper_reproduction"]["verdict"] == "DIFFERS"
     assert len((tmp_path / "figure4.csv").read_text().splitlines()) == 1 + 3 * 5 * 2 * 13

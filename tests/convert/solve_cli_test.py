@@ -28,7 +28,7 @@ def write(path, text):
 
 
 def test_summary(binary, work):
-    # Paper item 1 (MODEL.md): D = 0.1, r = 0.025, Dl = Db = 0 gives
+    # Paper item 1 (docs/model.md): D = 0.1, r = 0.025, Dl = Db = 0 gives
     # Delta phi1 = 21.92 % and tau = 1.016 s for every stiffness.
     scenario = write(os.path.join(work, "small.json"),
                      '{"label": "cli", "model": {"stiffness_n_per_m": 1e8}}')
@@ -129,7 +129,7 @@ def test_invalid(binary, work):
 
 
 def test_run_status(binary, work):
-    # MODEL.md reading 5: r = 0.05 m, Dl != 0 and high stiffness lock the plate.
+    # docs/model.md reading 5: r = 0.05 m, Dl != 0 and high stiffness lock the plate.
     r = run(binary, "--preset", "paper_reproduction", "--r", "0.05", "--dl", "1e-4", "--stiffness", "6.5e8",
             "--compact")
     check(r.returncode == 3, f"exit code {r.returncode}, stderr {r.stderr}")

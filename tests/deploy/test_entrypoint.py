@@ -119,7 +119,7 @@ def test_compose_figure4_client_reproduces_figure4(container, image_env):
     assert len(rows) == 5 * points
     curves = {n: [r for r in rows if r["curve"] == str(n)] for n in range(1, 6)}
     assert all(len(c) == points and all(r["status"] == "OK" for r in c) for c in curves.values())
-    # MODEL.md item 2: curve 1 flat at 21.92 %, curves 2-5 rise with c,
+    # docs/model.md item 2: curve 1 flat at 21.92 %, curves 2-5 rise with c,
     # curve 5 at c = 5e8 N/m: 51.4 %.
     assert all(abs(float(r["delta_phi1_percent"]) - 21.92) < 0.01 for r in curves[1])
     for n in range(2, 6):

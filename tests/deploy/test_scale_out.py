@@ -53,7 +53,7 @@ def test_reference_sweep_is_the_paper_physics(reference):
     assert [int(r["index"]) for r in rows] == list(range(POINTS))
     assert all(r["status"] == "OK" for r in rows)
     by_curve = {v: [r for r in rows if float(r["model.delta_l_m"]) == float(v)] for v in CURVE_VALUES}
-    # Curve 1 (Dl = 0) is flat at 21.92 %; curves 2 and 5 rise with c (MODEL.md item 2).
+    # Curve 1 (Dl = 0) is flat at 21.92 %; curves 2 and 5 rise with c (docs/model.md item 2).
     assert all(abs(float(r["delta_phi1_percent"]) - 21.92) < 0.01 for r in by_curve["0"])
     for v in ("-1e-4", "1e-4"):
         delta = [float(r["delta_phi1_percent"]) for r in by_curve[v]]

@@ -8,7 +8,7 @@ import swingplate
 from server_fixtures import server, start_server  # noqa: F401 (fixture and helper for the tests)
 
 PAPER = {"preset": "paper_reproduction"}
-# MODEL.md item 3/4: c = 5e8, Dl = +0.1 mm, D = 0.1.
+# docs/model.md item 3/4: c = 5e8, Dl = +0.1 mm, D = 0.1.
 ITEM3 = {"preset": "paper_reproduction", "model": {"stiffness_n_per_m": 5e8, "delta_l_m": 1e-4, "damping_factor": 0.1}}
 
 

@@ -86,7 +86,7 @@ def test_evaluate_matches_simulate(client):
     streamed = client.simulate(ITEM3, max_samples=10).summary
     evaluated = client.evaluate(ITEM3).summary
     assert without_timing(streamed) == without_timing(evaluated)
-    # MODEL.md item 3 (D = 0.1): phi1(tau) = 14.5712 deg, max phi1dot = 1.2068 rad/s.
+    # docs/model.md item 3 (D = 0.1): phi1(tau) = 14.5712 deg, max phi1dot = 1.2068 rad/s.
     assert evaluated.phi1_tau_deg == pytest.approx(14.5712, abs=0.002)
     assert evaluated.max_phi1_dot_rad_s == pytest.approx(1.2068, abs=1e-4)
 

@@ -20,7 +20,7 @@ target_link_libraries(solver_allocation_test PRIVATE swingplate_solver GTest::gt
 target_compile_options(solver_allocation_test PRIVATE ${SWINGPLATE_WARNINGS})
 gtest_discover_tests(solver_allocation_test DISCOVERY_TIMEOUT 60)
 
-# The reproduce tool end to end (paper figures within MODEL.md's agreement).
+# The reproduce tool end to end (paper figures within docs/model.md's agreement).
 add_test(NAME reproduce_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_tool_test.py
          $<TARGET_FILE:swingplate-reproduce>)
 set_tests_properties(reproduce_tool PROPERTIES TIMEOUT 300)

@@ -159,7 +159,7 @@ TEST(Friction, StickingWithChatterIsReportedAsLocking) {
 }
 
 TEST(Friction, StoppingBeforeTheBottomIsReportedAsLocking) {
-  // MODEL.md reading 5: r = 0.05 m, Dl != 0, high stiffness.
+  // docs/model.md reading 5: r = 0.05 m, Dl != 0, high stiffness.
   const Result<Summary> out =
       Simulate(PaperScenario(Preset::kPaperReproduction, 6.5e8, 1e-4, 0.0, 0.1, 0.05));
   ASSERT_TRUE(out.ok());

@@ -1,5 +1,5 @@
-// The paper's reported figures (MODEL.md "What the paper reports"), under the
-// paper-reproduction preset, to the agreement stated at the end of MODEL.md:
+// The paper's reported figures (docs/model.md "What the paper reports"), under the
+// paper-reproduction preset, to the agreement stated at the end of docs/model.md:
 // phi1(tau) within 0.002 deg, max phi1dot within 1e-4 rad/s, Delta phi1
 // within 0.01 %, tau within one step, smooth N2 values within 1 N.
 #include <gtest/gtest.h>
@@ -83,7 +83,7 @@ TEST(PaperReproduction, Item4SmoothMemberForceN2) {
 
 TEST(PaperReproduction, Item4OscillatingMemberForceN2) {
   // D = 0.01 (0.005): N2 oscillates over the whole semicycle. Extremes and
-  // envelope statistics depend on h (MODEL.md): within a few percent.
+  // envelope statistics depend on h (docs/model.md): within a few percent.
   const double damping[] = {0.01, 0.005};
   const double min_value[] = {-19073.48, -20744.00};
   const double max_value[] = {64150.38, 65191.47};
@@ -143,7 +143,7 @@ TEST(PaperReproduction, Item5DoubledFrictionRadius) {
 
 TEST(PaperReproduction, Item6FrictionTermIsTheKnownDiscrepancy) {
   // The paper: M0 = 100 N m shifts every curve by 16.50 %. The model as
-  // written gives about +7.8 % (MODEL.md reading 6); this pins our value.
+  // written gives about +7.8 % (docs/model.md reading 6); this pins our value.
   const double base = DeltaPhi1(5e8, 0, 0);
   const double shifted =
       RunScenario(PaperScenario(Preset::kPaperReproduction, 5e8, 0, 0, 0.1, 0.025, 100.0))

@@ -3,7 +3,7 @@
 the damping factor D that minimise the peak member force (the largest
 |N2|, |N4|, |N6| over the semicycle) while the hinge friction still takes at
 least --min-delta-phi1 percent of the swing amplitude (Delta phi1 >= bound),
-for the Dl = +0.1 mm design (MODEL.md item 3). A coarse grid in one batched
+for the Dl = +0.1 mm design (docs/model.md item 3). A coarse grid in one batched
 Evaluate call gives the start; scipy.optimize (SLSQP) refines it with the
 gradients the server computes by central differences (Evaluate sensitivities).
 

@@ -1,4 +1,4 @@
-// swingplate-reproduce: recomputes every figure of MODEL.md "What the paper
+// swingplate-reproduce: recomputes every figure of docs/model.md "What the paper
 // reports" under both presets, prints paper vs computed, writes
 // reproduction.json, reproduction.md, figure4.csv and figure4.png into --out.
 #include <cstdio>

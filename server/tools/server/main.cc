@@ -19,7 +19,7 @@ namespace {
 
 // glibc returns freed memory to the OS eagerly; streaming allocates and frees
 // large message buffers all the time, and trimming made it slow and erratic
-// (toolchain.md section 4).
+// (docs/toolchain.md section 4).
 void TuneMalloc() {
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
   mallopt(M_MMAP_THRESHOLD, 8 << 20);

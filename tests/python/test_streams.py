@@ -47,25 +47,27 @@ def test_broken_off_stream_continues_where_it_stopped(client):
 
 def test_stream_survives_a_server_restart(tmp_path):
     """kill -9 the server mid-stream and start it again on the same port: the
-    client reconnects and asks for the rest (resume_from_sample). 20 s without
-    friction at full resolution is 20001 samples x 39 channels (6 MB), far more
-    than the flow-control windows hold, so the kill does cut the stream."""
+    client reconnects and asks for the rest (resume_from_sample). 100 s without
+    friction at full resolution is 100001 samples x 39 channels (31 MB), far
+    more than the flow-control windows and socket buffers hold (a few MB each;
+    with 20 s, 6 MB, a loaded machine once delivered the whole stream before
+    the kill landed), so the kill does cut the stream."""
     server = start_server(tmp_path)
     try:
         scenario = {"preset": "paper_reproduction", "model": {"friction_radius_m": 0.0},
-                    "stop": {"kind": "STOP_FINAL_TIME", "final_time_s": 20.0}}
+                    "stop": {"kind": "STOP_FINAL_TIME", "final_time_s": 100.0}}
         with swingplate.Client(server.target) as client:
             reference = client.simulate(scenario, batch_size=256)
-            assert reference.samples == 20001
+            assert reference.samples == 100001
             stream = client.stream(scenario, batch_size=256)
             parts = []
             for batch in stream:
                 parts.append(batch.data)
-                if len(parts) == 2:
+                if len(parts) == 1:
                     server.kill()
                     server.start()  # same port and database
             assert stream.resumes >= 1
             np.testing.assert_array_equal(np.concatenate(parts, axis=1), reference.matrix)
-            assert stream.summary.stats.final_time_s == reference.summary.stats.final_time_s == 20.0
+            assert stream.summary.stats.final_time_s == reference.summary.stats.final_time_s == 100.0
     finally:
         server.close()

@@ -5,6 +5,7 @@ add_library(swingplate_service STATIC
   column_batch.cc
   cpu_budget.cc
   evaluate_call.cc
+  file_lock.cc
   history_layout.cc
   job_manager.cc
   job_service.cc

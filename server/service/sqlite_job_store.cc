@@ -3,7 +3,9 @@
 #include <sqlite3.h>
 
 #include <charconv>
+#include <string>
 #include <utility>
+#include <vector>
 
 namespace swingplate::service {
 namespace {
@@ -66,6 +68,7 @@ class Statement {
     return rc_ == SQLITE_ROW;
   }
   int64_t Int(int col) const { return sqlite3_column_int64(stmt_, col); }
+  sqlite3_stmt* raw() const { return stmt_; }
   std::string Blob(int col) const {
     const void* p = sqlite3_column_blob(stmt_, col);
     return p == nullptr ? std::string()
@@ -120,9 +123,45 @@ Result<StoredJob> ParseJob(const Statement& row, int job_col, int request_col) {
   return out;
 }
 
+// PRAGMA quick_check: "ok", or the first problem found (an error of the
+// pragma itself, e.g. "database disk image is malformed", counts as one).
+std::string QuickCheck(sqlite3* db) {
+  Statement q(db, "PRAGMA quick_check(5)");
+  std::vector<std::string> problems;
+  while (q.Step()) {
+    const unsigned char* text = sqlite3_column_text(q.raw(), 0);
+    const std::string line = text ? reinterpret_cast<const char*>(text) : "";
+    if (line != "ok") problems.push_back(line);
+  }
+  if (!q.ok()) problems.push_back(sqlite3_errmsg(db));
+  if (problems.empty()) return "ok";
+  std::string out = problems.front();
+  if (problems.size() > 1) out += " (and " + std::to_string(problems.size() - 1) + " more)";
+  return out;
+}
+
+Status Damaged(const std::string& path, const std::string& problem) {
+  return Status::FailedPrecondition(
+      "job database " + path + " is damaged (PRAGMA quick_check: " + problem +
+      "); the server does not start on a damaged file. Stop every server that uses it, move " +
+      path + " (with its -wal and -shm files) aside and start again: a new empty database is " +
+      "created. What is still readable can be salvaged with `sqlite3 " + path +
+      " .recover | sqlite3 NEW.sqlite`.");
+}
+
 }  // namespace
 
 Result<std::unique_ptr<SqliteJobStore>> SqliteJobStore::Open(const std::string& path) {
+  // One server per file: two would run the same jobs and both write their
+  // results. The lock is taken before the file is touched.
+  Result<std::unique_ptr<FileLock>> lock = FileLock::Acquire(path + ".lock");
+  if (!lock.ok()) {
+    return Status::FailedPrecondition(
+        "job database " + path +
+        " is in use by another swingplate-server: " + lock.status().message() +
+        ". Give each server its own --db file, or let servers share jobs through a PostgreSQL " +
+        "database (--db postgresql://...).");
+  }
   sqlite3* db = nullptr;
   if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
       SQLITE_OK) {
@@ -131,8 +170,9 @@ Result<std::unique_ptr<SqliteJobStore>> SqliteJobStore::Open(const std::string& 
     sqlite3_close(db);
     return Status::FailedPrecondition(message);
   }
-  std::unique_ptr<SqliteJobStore> store(new SqliteJobStore(db));
+  std::unique_ptr<SqliteJobStore> store(new SqliteJobStore(db, std::move(lock).value()));
   sqlite3_busy_timeout(db, 5000);
+  if (const std::string check = QuickCheck(db); check != "ok") return Damaged(path, check);
   for (const char* sql : {"PRAGMA journal_mode=WAL", "PRAGMA synchronous=NORMAL", kSchema}) {
     if (Status s = Exec(db, sql); !s.ok()) {
       return Status::FailedPrecondition("job database " + path + ": " + s.message());

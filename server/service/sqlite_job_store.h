@@ -4,6 +4,10 @@
 // Jobs and results are stored as serialized protobuf messages next to the
 // columns the queries need.
 //
+// One server per file: Open() takes an exclusive lock on "<path>.lock" for
+// the store's life and refuses a file another server holds. It also runs
+// PRAGMA quick_check and refuses a damaged file with what to do about it.
+//
 // Thread safety: one connection guarded by a mutex; every method may be called
 // from any thread.
 #pragma once
@@ -12,6 +16,7 @@
 #include <mutex>
 #include <string>
 
+#include "service/file_lock.h"
 #include "service/job_store.h"
 
 struct sqlite3;
@@ -40,9 +45,10 @@ class SqliteJobStore final : public JobStore {
   Result<std::vector<StoredJob>> UnfinishedJobs() override;
 
  private:
-  explicit SqliteJobStore(sqlite3* db) : db_(db) {}
+  SqliteJobStore(sqlite3* db, std::unique_ptr<FileLock> lock) : lock_(std::move(lock)), db_(db) {}
   Result<std::optional<StoredJob>> GetJobWhere(const char* column, std::string_view value);
 
+  std::unique_ptr<FileLock> lock_;  // held for the store's life: one server per file
   std::mutex mu_;
   sqlite3* db_;
 };

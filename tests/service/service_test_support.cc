@@ -14,6 +14,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <thread>
 
@@ -79,6 +80,28 @@ bool InProcessServer::WaitUntilIdle(std::chrono::milliseconds timeout) {
   return true;
 }
 
+namespace {
+
+// Spawns the server binary on a free loopback port with `args`; destroys
+// `actions`. The child's pid, or -1 (a test failure is recorded).
+pid_t SpawnServer(std::vector<std::string> args, posix_spawn_file_actions_t* actions) {
+  std::vector<std::string> all = {SWINGPLATE_SERVER_BINARY, "--listen", "127.0.0.1:0"};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  const int spawned = posix_spawn(&pid, argv[0], actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(actions);
+  if (spawned != 0) {
+    ADD_FAILURE() << "posix_spawn " << argv[0] << ": " << std::strerror(spawned);
+    return -1;
+  }
+  return pid;
+}
+
+}  // namespace
+
 ChildServer::ChildServer(std::vector<std::string> args) {
   // posix_spawn, not fork: this test process runs gRPC threads, and a fork
   // copies their locks mid-use (and would run any fork handlers); spawning
@@ -93,16 +116,8 @@ ChildServer::ChildServer(std::vector<std::string> args) {
   }
   posix_spawn_file_actions_addclose(&actions, out[0]);
   posix_spawn_file_actions_addclose(&actions, out[1]);
-  std::vector<std::string> all = {SWINGPLATE_SERVER_BINARY, "--listen", "127.0.0.1:0"};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) {
-    ADD_FAILURE() << "posix_spawn " << argv[0] << ": " << std::strerror(spawned);
+  const pid_t pid = SpawnServer(std::move(args), &actions);
+  if (pid < 0) {
     close(out[0]);
     close(out[1]);
     return;
@@ -159,6 +174,36 @@ uint64_t ChildServer::ResidentBytes() const {
     std::getline(in, rest);
   }
   return 0;
+}
+
+ServerExit RunServerToExit(std::vector<std::string> args, std::chrono::milliseconds timeout) {
+  ServerExit out;
+  TempDir dir;
+  const std::string err_path = dir.File("stderr.txt");
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_path.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  const pid_t pid = SpawnServer(std::move(args), &actions);
+  if (pid < 0) return out;
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  int status = 0;
+  pid_t done = 0;
+  while ((done = waitpid(pid, &status, WNOHANG)) == 0 && std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  if (done == 0) {
+    kill(pid, SIGKILL);
+    waitpid(pid, &status, 0);
+  } else if (WIFEXITED(status)) {
+    out.code = WEXITSTATUS(status);
+  } else if (WIFSIGNALED(status)) {
+    out.code = 128 + WTERMSIG(status);
+  }
+  std::ifstream in(err_path);
+  out.stderr_text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return out;
 }
 
 v1::Scenario ScenarioMessage(double final_time_s, const std::string& preset) {

@@ -83,6 +83,16 @@ class ChildServer {
   int port_ = 0;
 };
 
+// The real binary run to its exit, for servers that must refuse to start:
+// its exit code (128 + signal if killed; -1 if it outlived `timeout` and was
+// killed) and everything it wrote to stderr.
+struct ServerExit {
+  int code = -1;
+  std::string stderr_text;
+};
+ServerExit RunServerToExit(std::vector<std::string> args,
+                           std::chrono::milliseconds timeout = std::chrono::seconds(20));
+
 // A scenario message: the given preset, stopping at `final_time_s` (0 keeps the
 // first-semicycle stop).
 v1::Scenario ScenarioMessage(double final_time_s = 0.05, const std::string& preset = "");

@@ -1,4 +1,4 @@
-foreach(part cpp python)
+foreach(part cpp python dashboard)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

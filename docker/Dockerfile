@@ -1,6 +1,7 @@
 # syntax=docker/dockerfile:1
-# The swingplate server image: `swingplate-server` (the gRPC server) and the
-# `swingplate` command line in a small Debian 12 runtime, running as a
+# The swingplate server image: `swingplate-server` (the gRPC server), the
+# `swingplate` command line and the `swingplate-dashboard` browser gateway
+# (docs/dashboard.md) in a small Debian 12 runtime, running as a
 # non-root user with the job database on a volume.
 #
 #   docker build -f docker/Dockerfile -t swingplate:0.1.0 .     (from the repository root)
@@ -16,8 +17,10 @@ FROM debian:bookworm AS build
 # (x86-64-v3 is about 10-20 % faster on CPUs with AVX2/FMA.)
 ARG SWINGPLATE_ARCH=
 WORKDIR /src
-# setup.sh first, alone, so the apt layer is cached across source edits.
+# setup.sh first, alone (with the npm lock it installs from), so the apt and
+# npm layer is cached across source edits.
 COPY scripts/setup.sh scripts/setup.sh
+COPY client/dashboard/package.json client/dashboard/package-lock.json client/dashboard/
 RUN bash scripts/setup.sh
 COPY . .
 # Out of the source tree, so a stray build/ folder in the context can never
@@ -27,12 +30,12 @@ RUN --mount=type=cache,target=/root/.cache/ccache bash scripts/build.sh -DSWINGP
 
 # ---------------------------------------------------------------------------
 FROM debian:bookworm AS runtime
-# Exactly the packages that own the shared libraries the two binaries load
+# Exactly the packages that own the shared libraries the three binaries load
 # (ldd + dpkg -S; tests/deploy/test_dockerfile.py keeps this list honest),
 # plus ca-certificates for the client's --tls with system roots.
 RUN apt-get update \
  && apt-get install -y --no-install-recommends \
-      libgrpc++1.51 libgrpc29 libprotobuf32 libsqlite3-0 libabsl20220623 \
+      libgrpc++1.51 libgrpc29 libprotobuf32 libsqlite3-0 libabsl20220623 libcpp-httplib0.11 libbrotli1 \
       libc-ares2 libre2-9 libssl3 zlib1g libstdc++6 libgcc-s1 libc6 \
       ca-certificates \
  && rm -rf /var/lib/apt/lists/*
@@ -43,6 +46,7 @@ RUN groupadd --system --gid 10001 swingplate \
  && chown 10001:10001 /var/lib/swingplate
 COPY --from=build /build/server/tools/server/swingplate-server /usr/local/bin/swingplate-server
 COPY --from=build /build/client/cpp/swingplate /usr/local/bin/swingplate
+COPY --from=build /build/client/dashboard/swingplate-dashboard /usr/local/bin/swingplate-dashboard
 COPY --chmod=0755 docker/entrypoint.sh /usr/local/bin/swingplate-entrypoint
 COPY --chmod=0755 docker/figure4-sweep.sh /usr/local/bin/swingplate-figure4
 

@@ -5,6 +5,8 @@
 #   docker compose -f docker/compose.yaml --profile scale run --rm -T figure4 > figure4.csv
 #        three replicas (each with its own job database) and the Figure 4
 #        sweep spread over them by the client's round robin
+#   docker compose -f docker/compose.yaml --profile scale up -d dashboard
+#        the browser dashboard beside the replicas: http://localhost:8080/
 #
 # The replicas have fixed addresses on their own network so that the client's
 # target can list them (ipv4:A,B,C); they also share the network alias
@@ -84,6 +86,22 @@ services:
       FIGURE4_PARALLEL: "6"
     healthcheck:
       disable: true        # a client, not a server
+    networks: [replicas]
+    depends_on:
+      replica-1: {condition: service_healthy}
+      replica-2: {condition: service_healthy}
+      replica-3: {condition: service_healthy}
+
+  # The browser dashboard (docs/dashboard.md), round robin over the replicas.
+  dashboard:
+    <<: *image
+    profiles: [scale]
+    command: ["swingplate-dashboard", "--listen", "0.0.0.0:8080",
+              "--target", "ipv4:${SWINGPLATE_SUBNET:-172.30.50}.11:50051,${SWINGPLATE_SUBNET:-172.30.50}.12:50051,${SWINGPLATE_SUBNET:-172.30.50}.13:50051"]
+    ports:
+      - "127.0.0.1:8080:8080"
+    healthcheck:
+      disable: true        # the image's check asks a server on this container
     networks: [replicas]
     depends_on:
       replica-1: {condition: service_healthy}

@@ -18,18 +18,8 @@ echo "== 1. paper reproduction, in-process"
 "$B/server/tools/reproduce/swingplate-reproduce" --out "$OUT/local"
 
 echo "== 2. the same through a server"
-"$B/server/tools/server/swingplate-server" --listen 127.0.0.1:0 --db "$OUT/server/jobs.sqlite" \
-  > "$OUT/server/stdout.log" 2> "$OUT/server/server.log" &
-server=$!
-trap 'kill -TERM $server 2>/dev/null || true; wait $server 2>/dev/null || true' EXIT
-port=""
-for _ in $(seq 1 100); do
-  port=$(sed -n 's/^LISTENING \([0-9]*\)$/\1/p' "$OUT/server/stdout.log" | head -n 1)
-  [ -n "$port" ] && break
-  kill -0 $server 2>/dev/null || { cat "$OUT/server/server.log" >&2; exit 1; }
-  sleep 0.1
-done
-[ -n "$port" ] || { echo "server did not start" >&2; exit 1; }
+source scripts/local_server.sh
+start_local_server "$B" "$OUT/server"
 target=127.0.0.1:$port
 echo "server listening on $target"
 "$B/client/cpp/swingplate" --target "$target" health

@@ -25,9 +25,15 @@ add_library(swingplate_health_proto STATIC
 target_include_directories(swingplate_health_proto SYSTEM PUBLIC ${HEALTH_GEN_DIR})
 target_link_libraries(swingplate_health_proto PUBLIC protobuf::libprotobuf gRPC::grpc++)
 
+# How any client of the API connects and reads errors (the --target/TLS channel
+# factory and the google.rpc details decoder), without CLI11 or the commands:
+# shared with client/dashboard.
+add_library(swingplate_connection STATIC channel_factory.cc rpc_error.cc)
+target_include_directories(swingplate_connection PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(swingplate_connection PUBLIC swingplate_proto gRPC::grpc++)
+target_compile_options(swingplate_connection PRIVATE ${SWINGPLATE_WARNINGS})
+
 add_library(swingplate_cli STATIC
-  channel_factory.cc
-  rpc_error.cc
   scenario_input.cc
   sweep_input.cc
   sweep_plan.cc
@@ -46,7 +52,7 @@ add_library(swingplate_cli STATIC
   health_command.cc
 )
 target_include_directories(swingplate_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(swingplate_cli PUBLIC swingplate_proto swingplate_health_proto swingplate_paper gRPC::grpc++
+target_link_libraries(swingplate_cli PUBLIC swingplate_connection swingplate_proto swingplate_health_proto swingplate_paper gRPC::grpc++
                       Threads::Threads)
 target_compile_options(swingplate_cli PRIVATE ${SWINGPLATE_WARNINGS})
 

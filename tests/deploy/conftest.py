@@ -1,5 +1,5 @@
 """Fixtures of the deployment tests: the repository, the parsed Dockerfile,
-and the built binaries ($SWINGPLATE_SERVER, $SWINGPLATE_CLI, set by
+and the built binaries ($SWINGPLATE_SERVER, $SWINGPLATE_CLI, $SWINGPLATE_DASHBOARD, set by
 tests/deploy/CMakeLists.txt); tests that need a binary are skipped, with the
 reason, when it was not built."""
 import os
@@ -43,3 +43,8 @@ def server_binary():
 @pytest.fixture(scope="session")
 def cli_binary():
     return built_binary("SWINGPLATE_CLI", "swingplate")
+
+
+@pytest.fixture(scope="session")
+def dashboard_binary():
+    return built_binary("SWINGPLATE_DASHBOARD", "swingplate-dashboard")

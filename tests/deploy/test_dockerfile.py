@@ -21,6 +21,8 @@ from dockerfile_model import apt_install_packages
 
 # Packages in the runtime stage that provide no shared library, and why.
 NON_LIBRARY_PACKAGES = {"ca-certificates": "root certificates for the client's --tls"}
+# What the image runs: the server, the command line, the dashboard gateway.
+BINARIES = ("swingplate-server", "swingplate", "swingplate-dashboard")
 DOCKER_STOP_TIMEOUT_S = 10  # docker stop / compose default before SIGKILL
 ARCH_ARG = "-DSWINGPLATE_ARCH=${SWINGPLATE_ARCH}"
 
@@ -115,15 +117,15 @@ def runtime_copies(stage):
     return copies
 
 
-def test_runtime_stage_gets_both_binaries_from_the_build_dir(build_stage, runtime_stage):
+def test_runtime_stage_gets_the_binaries_from_the_build_dir(build_stage, runtime_stage):
     build_dir = build_stage.env().get("BUILD_DIR", "/src/build")
     copies = runtime_copies(runtime_stage)
-    for binary in ("swingplate-server", "swingplate"):
+    for binary in BINARIES:
         destination = f"/usr/local/bin/{binary}"
         assert destination in copies, f"{binary} is not copied to {destination}"
         expected = f"{build_dir}/{executable_dir(binary)}/{binary}"
         assert copies[destination] == expected, f"{binary}: copied from {copies[destination]}, built at {expected}"
-    assert len(copies) == 2, f"only the two binaries come from the build stage: {copies}"
+    assert len(copies) == len(BINARIES), f"only the binaries come from the build stage: {copies}"
 
 
 def test_runtime_stage_runs_as_a_non_root_user_with_a_database_volume(runtime_stage):
@@ -226,7 +228,8 @@ def package_files(package):
     return {os.path.realpath(p) for p in result.stdout.splitlines() if p.startswith("/")}
 
 
-def test_runtime_packages_provide_every_library_the_binaries_load(runtime_stage, server_binary, cli_binary):
+def test_runtime_packages_provide_every_library_the_binaries_load(runtime_stage, server_binary, cli_binary,
+                                                                  dashboard_binary):
     release = Path("/etc/debian_version").read_text().strip()
     if not release.startswith("12"):
         pytest.skip(f"this machine runs Debian {release}; the image is Debian 12 (package names differ)")
@@ -239,7 +242,7 @@ def test_runtime_packages_provide_every_library_the_binaries_load(runtime_stage,
             pytest.fail(f"runtime package {p} is not installed here, so the binaries built here do not use it")
         files[p] = listed or set()
     used = set()
-    for binary in (server_binary, cli_binary):
+    for binary in (server_binary, cli_binary, dashboard_binary):
         for soname, path in ldd_libraries(binary).items():
             real = os.path.realpath(path)
             owners = [p for p, f in files.items() if real in f]

@@ -4,8 +4,9 @@ present and consistent with each other and with the Dockerfile -- images,
 ports, native gRPC probes, resources, non-root read-only security contexts,
 the database on a volume, a drain that fits the termination grace period, a
 headless Service the clients' dns:/// target names, a 100,000-point sweep
-Job, and compose services, volumes, networks and replica addresses that
-match.
+Job, the dashboard gateway beside the replicas (its target, port, probes
+and Service), and compose services, volumes, networks and replica
+addresses that match.
 """
 import ipaddress
 import re
@@ -62,6 +63,22 @@ def only(k8s, kind):
     found = of_kind(k8s, kind)
     assert len(found) == 1, f"expected one {kind}, found {len(found)}"
     return found[0]
+
+
+def of_component(k8s, kind, component):
+    found = [d for d in of_kind(k8s, kind)
+             if d.get("metadata", {}).get("labels", {}).get("app.kubernetes.io/component") == component
+             or d.get("spec", {}).get("selector", {}).get("app.kubernetes.io/component") == component]
+    assert len(found) == 1, f"expected one {kind} of component {component}, found {len(found)}"
+    return found[0]
+
+
+def server_deployment(k8s):
+    return of_component(k8s, "Deployment", "server")
+
+
+def grpc_service(k8s):
+    return of_component(k8s, "Service", "server")
 
 
 def pod_spec(obj):
@@ -152,7 +169,7 @@ def test_every_container_has_image_resources_and_a_locked_down_security_context(
 
 def test_server_deployment_probes_drains_and_keeps_the_database_on_a_volume(k8s, runtime_stage):
     image = dockerfile_runtime(runtime_stage)
-    deployment = only(k8s, "Deployment")
+    deployment = server_deployment(k8s)
     assert deployment["spec"]["replicas"] >= 2, "several replicas"
     labels = deployment["spec"]["template"]["metadata"]["labels"]
     assert deployment["spec"]["selector"]["matchLabels"].items() <= labels.items()
@@ -184,9 +201,9 @@ def test_server_deployment_probes_drains_and_keeps_the_database_on_a_volume(k8s,
 
 
 def test_service_is_headless_and_selects_the_servers(k8s):
-    service = only(k8s, "Service")
+    service = grpc_service(k8s)
     assert service["spec"].get("clusterIP") == "None", "headless (clients balance over the pods themselves)"
-    deployment = only(k8s, "Deployment")
+    deployment = server_deployment(k8s)
     labels = deployment["spec"]["template"]["metadata"]["labels"]
     assert service["spec"]["selector"].items() <= labels.items(), "the Service must select the server pods"
     (server,) = pod_spec(deployment)["containers"]
@@ -198,13 +215,17 @@ def test_service_is_headless_and_selects_the_servers(k8s):
         assert port["port"] == container_ports.get(target, target), "port must equal the container port"
 
 
+def headless_target(service):
+    port = service["spec"]["ports"][0]["port"]
+    return f"dns:///{service['metadata']['name']}.$(POD_NAMESPACE).svc.cluster.local:{port}"
+
+
 def test_sweep_job_runs_100000_points_over_the_headless_service(k8s):
-    service = only(k8s, "Service")
+    service = grpc_service(k8s)
     job = only(k8s, "Job")
     spec = pod_spec(job)
     assert spec["restartPolicy"] in {"Never", "OnFailure"}
-    port = service["spec"]["ports"][0]["port"]
-    expected = f"dns:///{service['metadata']['name']}.$(POD_NAMESPACE).svc.cluster.local:{port}"
+    expected = headless_target(service)
     for c in containers(spec):
         env = c.get("env", [])
         names = [e["name"] for e in env]
@@ -224,6 +245,41 @@ def test_sweep_job_runs_100000_points_over_the_headless_service(k8s):
     claim = {v["name"]: v for v in spec["volumes"]}["results"]["persistentVolumeClaim"]["claimName"]
     reader = only(k8s, "Pod")
     assert [v["persistentVolumeClaim"]["claimName"] for v in reader["spec"]["volumes"]] == [claim]
+
+
+def flag(words, name):
+    assert name in words, f"{name} missing from {words}"
+    return words[words.index(name) + 1]
+
+
+def test_dashboard_runs_beside_the_replicas_over_the_headless_service(k8s):
+    deployment = of_component(k8s, "Deployment", "dashboard")
+    spec = pod_spec(deployment)
+    (gateway,) = spec["containers"]
+    words = gateway["command"] + gateway.get("args", [])
+    assert words[0] == "swingplate-dashboard"
+    # Round robin over every ready replica, like the clients.
+    assert flag(words, "--target") == headless_target(grpc_service(k8s))
+    names = [e["name"] for e in gateway["env"]]
+    assert names.index("POD_NAMESPACE") == 0, "defined before the command uses it"
+    assert env_of(gateway)["POD_NAMESPACE"]["valueFrom"]["fieldRef"]["fieldPath"] == "metadata.namespace"
+    token = env_of(gateway).get("SWINGPLATE_TOKEN", {}).get("valueFrom", {}).get("secretKeyRef", {})
+    assert token.get("optional") is True, "the token Secret is optional (no auth on the server yet)"
+    # It listens on every interface of the pod, on its container port; the probes
+    # pass its Host check (localhost) and ask its own status page.
+    listen = flag(words, "--listen")
+    ports = {p["name"]: p["containerPort"] for p in gateway["ports"]}
+    assert listen == f"0.0.0.0:{ports['http']}"
+    for probe in ("readinessProbe", "livenessProbe"):
+        get = gateway[probe]["httpGet"]
+        assert get["port"] == ports["http"] and get["path"] == "/api/gateway", probe
+        assert {"name": "Host", "value": "localhost"} in get["httpHeaders"], probe
+    service = of_component(k8s, "Service", "dashboard")
+    labels = deployment["spec"]["template"]["metadata"]["labels"]
+    assert service["spec"]["selector"].items() <= labels.items()
+    assert service["spec"].get("clusterIP") != "None", "one gateway address for port-forward or an ingress"
+    (port,) = service["spec"]["ports"]
+    assert port["targetPort"] in ports or port["targetPort"] in ports.values()
 
 
 # ---------------------------------------------------------------------------
@@ -248,6 +304,10 @@ def compose():
 
 def runs_server(service):
     return "command" not in service  # the image's entrypoint with no arguments starts the server
+
+
+def runs_dashboard(service):
+    return service.get("command", [None])[0] == "swingplate-dashboard"
 
 
 def test_compose_services_images_and_builds(compose, runtime_stage):
@@ -292,7 +352,7 @@ def test_compose_scale_profile_sweeps_over_every_replica(compose, runtime_stage)
     services = compose["services"]
     scale = {n: s for n, s in services.items() if "scale" in s.get("profiles", [])}
     replicas = {n: s for n, s in scale.items() if runs_server(s)}
-    clients = {n: s for n, s in scale.items() if not runs_server(s)}
+    clients = {n: s for n, s in scale.items() if not runs_server(s) and not runs_dashboard(s)}
     assert len(replicas) >= 2 and len(clients) == 1, f"replicas {list(replicas)}, clients {list(clients)}"
     networks = compose["networks"]
     (client_name, client), = clients.items()
@@ -313,3 +373,26 @@ def test_compose_scale_profile_sweeps_over_every_replica(compose, runtime_stage)
     installed = {Path(c.words()[-1]).name for c in runtime_stage.all("COPY")}
     assert client["command"][0] in installed, f"{client['command'][0]} is not in the image"
     assert client.get("healthcheck", {}).get("disable") is True, "the client has no server to check"
+
+
+def test_compose_dashboard_balances_over_every_replica_on_loopback(compose, runtime_stage):
+    port = dockerfile_runtime(runtime_stage)["port"]
+    services = compose["services"]
+    dashboards = {n: s for n, s in services.items() if runs_dashboard(s)}
+    assert len(dashboards) == 1, list(dashboards)
+    (name, dashboard), = dashboards.items()
+    replicas = {n: s for n, s in services.items() if runs_server(s) and "scale" in s.get("profiles", [])}
+    assert "scale" in dashboard.get("profiles", [])
+    addresses = sorted(f"{r['networks']['replicas']['ipv4_address']}:{port}" for r in replicas.values())
+    words = dashboard["command"]
+    target = flag(words, "--target")
+    assert target.startswith("ipv4:") and sorted(target[5:].split(",")) == addresses, target
+    for replica in replicas:
+        assert dashboard["depends_on"][replica]["condition"] == "service_healthy", f"{name} must wait for {replica}"
+    listen_port = flag(words, "--listen").rsplit(":", 1)[1]
+    (mapping,) = dashboard["ports"]
+    host, host_port, container_port = mapping.split(":")
+    assert host == "127.0.0.1", "the dashboard is published on the host's loopback only"
+    assert container_port == listen_port
+    assert set(dashboard["networks"]) == {"replicas"}
+    assert dashboard.get("healthcheck", {}).get("disable") is True, "the image's check asks a server"

@@ -70,7 +70,7 @@ def main():
                 js("document.getElementById('run').click(); window.swingplate.t0 = performance.now();"
                    "window.swingplate.frames = 0; (function f(){ window.swingplate.frames++; "
                    "if (window.swingplate.run.controller) requestAnimationFrame(f); })();")
-                while not js("const r = window.swingplate.run.latest(); return !!(r && r.id >= arguments[0] && r.summary && !window.swingplate.run.controller)", next_id):
+                while not js("const r = window.swingplate.run.latest(); return !!(r && r.id >= arguments[0] && r.summary && !window.swingplate.run.controller && window.swingplate.timings.firstSampleDrawn !== null)", next_id):
                     time.sleep(0.01)
                 return js("return {first: window.swingplate.timings.firstSampleDrawn, "
                           "elapsed: performance.now() - window.swingplate.t0, frames: window.swingplate.frames, "

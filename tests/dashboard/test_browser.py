@@ -35,7 +35,8 @@ def browser(gateway):
     options.binary_location = CHROMIUM
     for arg in ["--no-sandbox", "--headless=new", "--disable-gpu", "--disable-background-networking",
                 "--disable-component-update", "--disable-sync", "--no-first-run", "--window-size=1500,1000",
-                f"--user-data-dir={profile}"]:
+                "--disable-extensions", "--disable-default-apps", "--no-default-browser-check", "--mute-audio",
+                "--disable-features=Translate,OptimizationHints,MediaRouter", f"--user-data-dir={profile}"]:
         options.add_argument(arg)
     options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
     driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
@@ -231,7 +232,32 @@ def test_a_25_point_sweep_draws_25_points_and_cancel_stops_a_sweep(browser, clie
     show_tab(browser, "run")
 
 
-def test_closing_the_page_mid_stream_cancels_the_call(browser, server, gateway):
+def test_a_sweep_submitted_as_a_job_is_listed_and_watched(browser, client):
+    show_tab(browser, "sweep")
+    reset_form(browser)
+    js(browser, "document.querySelector('#axes tbody').replaceChildren()")
+    click(browser, "axis-add")
+    row = browser.find_element(By.CSS_SELECTOR, "#axes tbody tr")
+    js(browser, "arguments[0].querySelector('.field').value = 'stiffness';"
+                "arguments[0].querySelector('.values').value = '2e8, 4e8, 6e8';", row)
+    click(browser, "sweep-job")
+    text = wait_for(lambda: "submitted" in browser.find_element(By.ID, "sweep-status").text
+                    and browser.find_element(By.ID, "sweep-status").text, 10, "the job's submission")
+    job_id = text.split()[1]
+    show_tab(browser, "jobs")
+    job_row = wait_for(lambda: browser.find_elements(By.CSS_SELECTOR, f'#jobs tr[data-job="{job_id}"]'), 10,
+                       "the job in the list")[0]
+    job_row.find_element(By.XPATH, ".//button[text()='Watch']").click()
+    wait_for(lambda: js(browser, "return window.swingplate.jobChart.points") == 3
+             and "SUCCEEDED" in browser.find_element(By.ID, "job-status").text, 20, "the watched job")
+    assert browser.find_element(By.ID, "job-progress").get_attribute("value") == "3"
+    assert js(browser, "return window.swingplate.jobChart.drawnPoints()") == 3
+    assert client.jobs.status(job_id).state == 3  # JOB_STATE_SUCCEEDED on the server too
+    assert len(client.jobs.results(job_id)) == 3
+    show_tab(browser, "run")
+
+
+def test_closing_the_page_mid_stream_cancels_the_call(browser, server):
     before = len(call_lines(server, "Simulate"))
     start_long_run(browser)
     dashboard = browser.current_window_handle
@@ -244,4 +270,4 @@ def test_closing_the_page_mid_stream_cancels_the_call(browser, server, gateway):
     record = wait_for(lambda: call_lines(server, "Simulate")[before:], 5, "the server's call record")[0]
     assert record["status"] == "CANCELLED", record
     assert time.monotonic() - left < 2.0
-    load(browser, gateway)  # leave a dashboard open for any later test
+    # (the last test: the browser is left on an empty tab)

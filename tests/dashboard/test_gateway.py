@@ -9,6 +9,7 @@ import concurrent.futures
 import csv
 import io
 import json
+import os
 import time
 
 import grpc
@@ -283,3 +284,18 @@ def test_job_results_download_as_csv(gateway, client):
         assert float(row["delta_phi1_percent"]) == point.summary.delta_phi1_percent  # shortest round trip
     listed = json.loads(request(gateway.port, "GET", "/api/jobs")[2])
     assert job["job_id"] in [j["job_id"] for j in listed["jobs"]]
+
+
+def test_the_target_is_balanced_over_every_replica_like_the_cli(server, tmp_path):
+    import swingplate
+    with swingplate.LocalServer(os.environ.get("SWINGPLATE_SERVER"), db=str(tmp_path / "second.db"),
+                                args=["--log-level", "info"]) as second:
+        gateway = GatewayProcess(f"ipv4:{server.target},{second.target}")
+        try:
+            before = [len(call_lines(s, "GetModelInfo")) for s in (server, second)]
+            for _ in range(20):
+                assert request(gateway.port, "GET", "/api/model-info")[0] == 200
+            served = [len(call_lines(s, "GetModelInfo")) - b for s, b in zip((server, second), before)]
+            assert sum(served) == 20 and min(served) >= 5, served  # round robin, not pick-first
+        finally:
+            gateway.stop()

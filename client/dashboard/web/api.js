@@ -65,20 +65,23 @@ export async function stream(path, { body, signal, onEvent }) {
   if (!response.ok) throw await failure(response);
   const reader = response.body.getReader();
   const decoder = new TextDecoder();
-  let buffer = "";
+  let buffer = "", searched = 0;
   for (;;) {
     const { value, done } = await reader.read();
     if (done) throw new ApiError(502, { error: { code: "UNAVAILABLE", message: "the stream ended early" } });
     buffer += decoder.decode(value, { stream: true });
     let cut;
-    while ((cut = buffer.indexOf("\n\n")) >= 0) {
+    // Search only the new text (an event may arrive in many reads).
+    while ((cut = buffer.indexOf("\n\n", Math.max(0, searched - 1))) >= 0) {
       const event = parseEvent(buffer.slice(0, cut));
       buffer = buffer.slice(cut + 2);
+      searched = 0;
       if (!event) continue;
       if (event.name === "error") throw new ApiError(200, event.data);
       if (event.name === "end") return;
       onEvent(event.name, event.data, event.id);
     }
+    searched = buffer.length;
   }
 }
 

@@ -95,6 +95,10 @@ export class RunPanel {
         onEvent: (name, data) => this.onEvent(run, name, data),
       });
       run.done = true;
+      // The end is drawn now, not at the next frame: what the page shows when
+      // the run is reported done is its last sample.
+      this.charts.draw();
+      this.showLatest(run);
       this.setBusy(false, `${run.label}: ${run.t.length} samples drawn`);
     } catch (e) {
       if (e.name === "AbortError") {
@@ -164,7 +168,15 @@ export class RunPanel {
       });
     }
     this.charts.invalidate();
-    this.showLatest(run);
+    this.showLatestSoon(run);
+  }
+
+  // The mechanism follows the latest sample, drawn at most once per frame.
+  showLatestSoon(run) {
+    this.latestRun = run;
+    if (this.latestPending) return;
+    this.latestPending = true;
+    requestAnimationFrame(() => { this.latestPending = false; this.showLatest(this.latestRun); });
   }
 
   showLatest(run) {

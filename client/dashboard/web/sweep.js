@@ -81,6 +81,7 @@ export class SweepPanel {
           if (data.progress) this.showProgress(data.progress);
         },
       });
+      this.chart.draw();  // every point drawn before the sweep is reported done
       this.el.status.textContent += " - done";
     } catch (e) {
       if (e.name === "AbortError") this.el.status.textContent += " - cancelled";

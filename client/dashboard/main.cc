@@ -72,6 +72,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--lb", connection.load_balancing, "round_robin or pick_first")
       ->capture_default_str();
+  app.add_option("--attempts", connection.max_attempts,
+                 "tries of a unary call on UNAVAILABLE (1-5; gRPC's retry policy)")
+      ->check(CLI::Range(1, 5))
+      ->capture_default_str();
   app.add_flag("--tls", connection.tls, "connect with TLS (system roots unless --ca-cert)");
   app.add_option("--ca-cert", connection.ca_cert_file, "PEM root certificates (implies --tls)");
   app.add_option("--cert", connection.cert_file, "PEM client certificate (mutual TLS, with --key)");

@@ -299,3 +299,29 @@ def test_the_target_is_balanced_over_every_replica_like_the_cli(server, tmp_path
             assert sum(served) == 20 and min(served) >= 5, served  # round robin, not pick-first
         finally:
             gateway.stop()
+
+
+def test_tls_to_the_server_as_the_cli(tmp_path):
+    import shutil
+    import subprocess
+    import swingplate
+    if not shutil.which("openssl"):
+        pytest.skip("needs openssl")
+    name = "swingplate.test"
+    cert, key = tmp_path / "cert.pem", tmp_path / "key.pem"
+    subprocess.run(["openssl", "req", "-x509", "-newkey", "rsa:2048", "-nodes", "-keyout", str(key), "-out", str(cert),
+                    "-days", "2", "-subj", f"/CN={name}", "-addext", f"subjectAltName=DNS:{name}"],
+                   check=True, capture_output=True)
+    with swingplate.LocalServer(os.environ.get("SWINGPLATE_SERVER"), db=str(tmp_path / "tls.db"),
+                                args=["--tls-cert", str(cert), "--tls-key", str(key)]) as tls_server:
+        verified = GatewayProcess(tls_server.target, ["--ca-cert", str(cert), "--tls-server-name", name])
+        plain = GatewayProcess(tls_server.target, ["--attempts", "1"])
+        try:
+            status, _, events, _ = stream_events(verified.port, "/api/simulate",
+                                                 {"scenario": SEMICYCLE, "history": {"channels": ["t"]}})
+            assert status == 200 and events[-1][0] == "end"
+            status, _, text = request(plain.port, "GET", "/api/model-info")
+            assert status == 503 and json.loads(text)["error"]["code"] == "UNAVAILABLE"
+        finally:
+            verified.stop()
+            plain.stop()

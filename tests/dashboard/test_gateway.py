@@ -85,13 +85,16 @@ def page_view(events):
     return index, columns
 
 
-@pytest.mark.parametrize("max_points", [7, 100, 1000])
-def test_decimation_keeps_exact_samples_by_the_stated_rule(gateway, client, max_points):
+# batch_size 0: the whole semicycle in one server batch (doublings within it);
+# 1 and 64: doublings across batches too.
+@pytest.mark.parametrize("max_points,batch_size", [(7, 0), (100, 0), (1000, 0), (7, 1), (100, 64), (1000, 64)])
+def test_decimation_keeps_exact_samples_by_the_stated_rule(gateway, client, max_points, batch_size):
     channels = ["t", "phi1", "N2"]
     full = client.simulate(SEMICYCLE, channels=channels)
     total = len(full.history["t"])
     status, _, events, _ = stream_events(gateway.port, f"/api/simulate?points={max_points}",
-                                         {"scenario": SEMICYCLE, "history": {"channels": channels}})
+                                         {"scenario": SEMICYCLE, "history": {"channels": channels},
+                                          "batch_size": batch_size})
     assert status == 200
     index, columns = page_view(events)
     k, kept = expected_selection(total, max_points)

@@ -2,28 +2,8 @@
 # the proto API, never the server's libraries). CLI11 is used in main.cc only;
 # the commands live in small files of the `swingplate_cli` library.
 
-# grpc.health.v1 stubs for the `health` command, generated into this target's
-# own build folder (the server uses gRPC's built-in health service, so nothing
-# else in a binary defines these messages).
-set(HEALTH_PROTO_ROOT /usr/share/grpc-proto)
-set(HEALTH_PROTO grpc/health/v1/health.proto)
-set(HEALTH_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/gen)
-file(MAKE_DIRECTORY ${HEALTH_GEN_DIR})
-set(HEALTH_OUTS
-  ${HEALTH_GEN_DIR}/grpc/health/v1/health.pb.cc ${HEALTH_GEN_DIR}/grpc/health/v1/health.pb.h
-  ${HEALTH_GEN_DIR}/grpc/health/v1/health.grpc.pb.cc ${HEALTH_GEN_DIR}/grpc/health/v1/health.grpc.pb.h)
-add_custom_command(
-  OUTPUT ${HEALTH_OUTS}
-  COMMAND protobuf::protoc --proto_path=${HEALTH_PROTO_ROOT} --cpp_out=${HEALTH_GEN_DIR}
-          --grpc_out=${HEALTH_GEN_DIR} --plugin=protoc-gen-grpc=$<TARGET_FILE:gRPC::grpc_cpp_plugin>
-          ${HEALTH_PROTO_ROOT}/${HEALTH_PROTO}
-  DEPENDS ${HEALTH_PROTO_ROOT}/${HEALTH_PROTO} protobuf::protoc gRPC::grpc_cpp_plugin
-  COMMENT "protoc ${HEALTH_PROTO} (client)"
-  VERBATIM)
-add_library(swingplate_health_proto STATIC
-  ${HEALTH_GEN_DIR}/grpc/health/v1/health.pb.cc ${HEALTH_GEN_DIR}/grpc/health/v1/health.grpc.pb.cc)
-target_include_directories(swingplate_health_proto SYSTEM PUBLIC ${HEALTH_GEN_DIR})
-target_link_libraries(swingplate_health_proto PUBLIC protobuf::libprotobuf gRPC::grpc++)
+# grpc.health.v1 stubs (swingplate_health_proto) come from proto/CMakeLists.txt,
+# generated once from Debian's grpc-proto for the server and the clients.
 
 # How any client of the API connects and reads errors (the --target/TLS channel
 # factory and the google.rpc details decoder), without CLI11 or the commands:

@@ -6,10 +6,12 @@ add_library(swingplate_service STATIC
   cpu_budget.cc
   evaluate_call.cc
   file_lock.cc
+  health_service.cc
   history_layout.cc
   job_manager.cc
   job_service.cc
   point_runner.cc
+  reflection_service.cc
   rpc_errors.cc
   scenario_run.cc
   server.cc
@@ -24,6 +26,7 @@ add_library(swingplate_service STATIC
 )
 target_include_directories(swingplate_service PUBLIC ${PROJECT_SOURCE_DIR}/server)
 target_link_libraries(swingplate_service
-  PUBLIC swingplate_convert swingplate_solver swingplate_proto gRPC::grpc++ Threads::Threads
-  PRIVATE gRPC::grpc++_reflection SQLite::SQLite3)
+  PUBLIC swingplate_convert swingplate_solver swingplate_proto swingplate_health_proto
+         swingplate_reflection_proto swingplate_text gRPC::grpc++ Threads::Threads
+  PRIVATE swingplate_api_descriptor_set SQLite::SQLite3)
 target_compile_options(swingplate_service PRIVATE ${SWINGPLATE_WARNINGS})

@@ -1,14 +1,13 @@
 #include "service/server.h"
 
-#include <grpcpp/ext/proto_server_reflection_plugin.h>
-#include <grpcpp/health_check_service_interface.h>
-
 #include <fstream>
 #include <sstream>
 #include <thread>
 
 #include "service/call_log.h"
+#include "service/health_service.h"
 #include "service/job_service.h"
+#include "service/reflection_service.h"
 #include "service/simulation_service.h"
 
 namespace swingplate::service {
@@ -38,6 +37,9 @@ Result<std::shared_ptr<grpc::ServerCredentials>> Credentials(const ServerOptions
 
 }  // namespace
 
+const char* const kSimulationServiceName = v1::SimulationService::service_full_name();
+const char* const kJobServiceName = v1::JobService::service_full_name();
+
 Result<std::unique_ptr<SwingplateServer>> SwingplateServer::Start(const ServerOptions& options) {
   Result<std::shared_ptr<grpc::ServerCredentials>> credentials = Credentials(options);
   if (!credentials.ok()) return credentials.status();
@@ -55,12 +57,23 @@ Result<std::unique_ptr<SwingplateServer>> SwingplateServer::Start(const ServerOp
   s->env_.limits = options.limits;
   s->env_.stream_queue_messages = options.stream_queue_messages;
   s->env_.park_after = options.park_after;
+  // Every name NOT_SERVING until the server listens.
+  s->health_ = std::make_unique<HealthService>();
+  for (const char* name : {"", kSimulationServiceName, kJobServiceName}) {
+    s->health_->SetServing(name, false);
+  }
+  s->env_.health = s->health_.get();
   s->jobs_ = std::make_unique<JobManager>(s->store_.get(), &s->env_);
   s->simulation_ = std::make_unique<SimulationServiceImpl>(&s->env_);
   s->job_service_ = std::make_unique<JobServiceImpl>(s->jobs_.get(), &s->env_);
+  Result<std::unique_ptr<ReflectionDatabase>> reflection = ReflectionDatabase::Create(
+      {kSimulationServiceName, kJobServiceName, grpc::health::v1::Health::service_full_name(),
+       "grpc.reflection.v1.ServerReflection", "grpc.reflection.v1alpha.ServerReflection"});
+  if (!reflection.ok()) return reflection.status();
+  s->reflection_ = std::move(reflection).value();
+  s->reflection_v1_ = NewReflectionV1Service(s->reflection_.get());
+  s->reflection_v1alpha_ = NewReflectionV1AlphaService(s->reflection_.get());
 
-  grpc::EnableDefaultHealthCheckService(true);
-  grpc::reflection::InitProtoReflectionServerBuilderPlugin();
   grpc::ServerBuilder builder;
   builder.AddListeningPort(options.listen, *credentials, &s->port_);
   builder.SetMaxReceiveMessageSize(
@@ -74,6 +87,9 @@ Result<std::unique_ptr<SwingplateServer>> SwingplateServer::Start(const ServerOp
   }
   builder.RegisterService(s->simulation_.get());
   builder.RegisterService(s->job_service_.get());
+  builder.RegisterService(s->health_.get());
+  builder.RegisterService(s->reflection_v1_.get());
+  builder.RegisterService(s->reflection_v1alpha_.get());
   s->server_ = builder.BuildAndStart();
   if (!s->server_ || s->port_ == 0) {
     s->jobs_->Pause();
@@ -85,6 +101,7 @@ Result<std::unique_ptr<SwingplateServer>> SwingplateServer::Start(const ServerOp
   if (Status resumed = s->jobs_->ResumeUnfinished(); !resumed.ok()) {
     Log(LogLevel::kError, "jobs not resumed", {{"error", resumed.message()}});
   }
+  s->health_->SetAllServing(true);
   Log(LogLevel::kInfo, "listening",
       {{"address", options.listen},
        {"port", std::to_string(s->port_)},
@@ -101,8 +118,9 @@ void SwingplateServer::Shutdown(std::chrono::milliseconds grace,
   Log(LogLevel::kInfo, "draining",
       {{"grace_ms", std::to_string(grace.count())},
        {"drain_delay_ms", std::to_string(drain_delay.count())}});
-  if (auto* health = server_->GetHealthCheckService()) health->SetServingStatus(false);
+  health_->Shutdown();
   if (drain_delay.count() > 0) std::this_thread::sleep_for(drain_delay);
+  health_->EndWatches();
   jobs_->Pause();
   server_->Shutdown(std::chrono::system_clock::now() + grace);
   pool_->Stop();

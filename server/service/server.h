@@ -1,8 +1,12 @@
 // SwingplateServer: the whole gRPC server wired together: worker pool, job
-// store (SQLite file) and job manager, SimulationService and JobService, the
-// standard health service and server reflection, optional TLS. The binary's
+// store (SQLite file) and job manager, SimulationService and JobService,
+// grpc.health.v1 (service/health_service.h: "" and one name per service),
+// server reflection v1 and v1alpha (service/reflection_service.h), optional TLS. The binary's
 // main() only parses flags into ServerOptions; tests start the same object
 // in-process on port 0.
+//
+// Health: every name NOT_SERVING until the server listens, then SERVING;
+// a component may set its own service's name later (health()).
 //
 // Shutdown (SIGTERM in the binary): health turns NOT_SERVING (for an optional
 // drain delay the server still accepts calls), running jobs are
@@ -45,11 +49,17 @@ struct ServerOptions {
 
 class SimulationServiceImpl;
 class JobServiceImpl;
+class HealthService;
+class ReflectionDatabase;
+
+// The health names of the two services (their full proto names).
+extern const char* const kSimulationServiceName;
+extern const char* const kJobServiceName;
 
 class SwingplateServer {
  public:
   static Result<std::unique_ptr<SwingplateServer>> Start(const ServerOptions& options);
-  ~SwingplateServer();  // Shutdown(0) unless done
+  ~SwingplateServer();  // Shutdown(0) unless done (defined where the members' types are complete)
 
   int port() const { return port_; }
   // Reports NOT_SERVING and keeps serving for `drain_delay` (so probes and
@@ -59,6 +69,9 @@ class SwingplateServer {
 
   WorkerPool& pool() { return *pool_; }
   JobManager& jobs() { return *jobs_; }
+  // Per-service health: e.g. health().SetServing(kJobServiceName, false)
+  // while the job store is unusable (also reachable as environment().health).
+  HealthService& health() { return *health_; }
   const ServiceEnvironment& environment() const { return env_; }
 
  private:
@@ -72,6 +85,10 @@ class SwingplateServer {
   std::unique_ptr<JobManager> jobs_;
   std::unique_ptr<SimulationServiceImpl> simulation_;
   std::unique_ptr<JobServiceImpl> job_service_;
+  std::unique_ptr<HealthService> health_;
+  std::unique_ptr<ReflectionDatabase> reflection_;
+  std::unique_ptr<grpc::Service> reflection_v1_;
+  std::unique_ptr<grpc::Service> reflection_v1alpha_;
   std::unique_ptr<grpc::Server> server_;
   int port_ = 0;
   bool shut_down_ = false;

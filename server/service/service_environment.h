@@ -18,8 +18,14 @@
 
 namespace swingplate::service {
 
+class HealthService;
+
 struct ServiceEnvironment {
   WorkerPool* pool = nullptr;
+  // grpc.health.v1 statuses (thread-safe): a service whose health depends on
+  // more than the server running (the job service on its store) sets its
+  // name, e.g. health->SetServing(kJobServiceName, false) (server.h).
+  HealthService* health = nullptr;
   WorkerPool* control = nullptr;
   WorkerPool* writer = nullptr;
   ServiceLimits limits;

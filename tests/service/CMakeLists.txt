@@ -16,7 +16,8 @@ foreach(test
     server_process_test
     cpu_budget_test
     connection_age_test
-    job_database_test)
+    job_database_test
+    health_reflection_test)
   add_executable(service_${test} ${test}.cc)
   target_link_libraries(service_${test} PRIVATE swingplate_service_test_support GTest::gtest_main)
   target_compile_options(service_${test} PRIVATE ${SWINGPLATE_WARNINGS})

@@ -1,0 +1,186 @@
+#include "service/health_service.h"
+
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "text/excerpt.h"
+
+namespace swingplate::service {
+
+using grpc::health::v1::HealthCheckRequest;
+using grpc::health::v1::HealthCheckResponse;
+
+// One Watch stream. Its lifetime: created by Watch(), deleted in OnDone(),
+// which gRPC calls only after Finish(); Finish() is called exactly once, by
+// whoever set finished_ under mu_. A decided write (writing_ = true) keeps
+// the stream alive until OnWriteDone, so actions may be taken after every
+// lock is released.
+class HealthWatcher final : public grpc::ServerWriteReactor<HealthCheckResponse> {
+ public:
+  enum class Action { kNone, kWrite, kFinish };
+
+  HealthWatcher(HealthService* owner, std::string service)
+      : owner_(owner), service_(std::move(service)) {}
+
+  const std::string& service() const { return service_; }
+
+  // Only the latest unsent status is kept: a watcher wants the current state.
+  Action DecideSend(HealthService::ServingStatus status) {
+    std::lock_guard<std::mutex> lock(mu_);
+    pending_ = status;
+    return writing_ ? Action::kNone : NextLocked();
+  }
+
+  Action DecideEnd() {
+    std::lock_guard<std::mutex> lock(mu_);
+    end_ = true;
+    return writing_ ? Action::kNone : NextLocked();
+  }
+
+  void Act(Action action) {
+    if (action == Action::kWrite) StartWrite(&response_);
+    if (action == Action::kFinish) {
+      Finish(grpc::Status(grpc::StatusCode::UNAVAILABLE, "the server is shutting down"));
+    }
+  }
+
+  void OnWriteDone(bool ok) override {
+    Action action = Action::kNone;
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      writing_ = false;
+      if (!ok) end_ = true;
+      action = NextLocked();
+    }
+    Act(action);
+  }
+
+  void OnCancel() override { Act(DecideEnd()); }
+
+  void OnDone() override {
+    owner_->Unregister(this);
+    delete this;
+  }
+
+ private:
+  Action NextLocked() {
+    if (finished_) return Action::kNone;
+    if (end_) {
+      finished_ = true;
+      return Action::kFinish;
+    }
+    if (!pending_) return Action::kNone;
+    response_.set_status(*pending_);
+    pending_.reset();
+    writing_ = true;
+    return Action::kWrite;
+  }
+
+  HealthService* const owner_;
+  const std::string service_;
+  std::mutex mu_;
+  std::optional<HealthService::ServingStatus> pending_;
+  bool writing_ = false;
+  bool end_ = false;
+  bool finished_ = false;
+  HealthCheckResponse response_;
+};
+
+namespace {
+
+using Decisions = std::vector<std::pair<HealthWatcher*, HealthWatcher::Action>>;
+
+void ActOn(const Decisions& decisions) {
+  for (const auto& [watcher, action] : decisions) watcher->Act(action);
+}
+
+}  // namespace
+
+HealthService::ServingStatus HealthService::StatusLocked(std::string_view service) const {
+  auto it = statuses_.find(service);
+  return it == statuses_.end() ? HealthCheckResponse::SERVICE_UNKNOWN : it->second;
+}
+
+HealthService::ServingStatus HealthService::Status(std::string_view service) const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return StatusLocked(service);
+}
+
+void HealthService::SetServing(std::string_view service, bool serving) {
+  Decisions decisions;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (shut_down_) return;
+    const ServingStatus status =
+        serving ? HealthCheckResponse::SERVING : HealthCheckResponse::NOT_SERVING;
+    auto [it, added] = statuses_.try_emplace(std::string(service), status);
+    if (!added && it->second == status) return;
+    it->second = status;
+    for (HealthWatcher* w : watchers_) {
+      if (w->service() == service) decisions.emplace_back(w, w->DecideSend(status));
+    }
+  }
+  ActOn(decisions);
+}
+
+void HealthService::SetAllServing(bool serving) {
+  std::vector<std::string> names;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    for (const auto& [name, status] : statuses_) names.push_back(name);
+  }
+  for (const std::string& name : names) SetServing(name, serving);
+}
+
+void HealthService::Shutdown() {
+  SetAllServing(false);
+  std::lock_guard<std::mutex> lock(mu_);
+  shut_down_ = true;
+}
+
+void HealthService::EndWatches() {
+  Decisions decisions;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    watches_ended_ = true;
+    for (HealthWatcher* w : watchers_) decisions.emplace_back(w, w->DecideEnd());
+  }
+  ActOn(decisions);
+}
+
+void HealthService::Unregister(HealthWatcher* watcher) {
+  std::lock_guard<std::mutex> lock(mu_);
+  watchers_.erase(watcher);
+}
+
+grpc::ServerUnaryReactor* HealthService::Check(grpc::CallbackServerContext* context,
+                                               const HealthCheckRequest* request,
+                                               HealthCheckResponse* response) {
+  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
+  const ServingStatus status = Status(request->service());
+  if (status == HealthCheckResponse::SERVICE_UNKNOWN) {
+    reactor->Finish(grpc::Status(grpc::StatusCode::NOT_FOUND,
+                                 "unknown service " + Excerpt(request->service())));
+  } else {
+    response->set_status(status);
+    reactor->Finish(grpc::Status::OK);
+  }
+  return reactor;
+}
+
+grpc::ServerWriteReactor<HealthCheckResponse>* HealthService::Watch(
+    grpc::CallbackServerContext* /*context*/, const HealthCheckRequest* request) {
+  auto* watcher = new HealthWatcher(this, request->service());
+  HealthWatcher::Action action = HealthWatcher::Action::kNone;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    watchers_.insert(watcher);
+    action = watches_ended_ ? watcher->DecideEnd()
+                            : watcher->DecideSend(StatusLocked(request->service()));
+  }
+  watcher->Act(action);
+  return watcher;
+}
+
+}  // namespace swingplate::service

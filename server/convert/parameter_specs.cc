@@ -127,6 +127,10 @@ std::vector<ParameterSpec> BuildSpecs() {
   add("solver.absolute_tolerance", "1", kPositive, "DP45 error control, absolute (state units)");
   add("solver.max_step_s", "s", kStep, "DP45 largest step");
   add("solver.min_step_s", "s", kStep, "DP45 smallest step: a step rejected below it ends the run");
+  // 1e15: integers up to 2^53 are exact as doubles, and 1e15 attempts are years of CPU.
+  add_integer("solver.max_step_attempts", 1, 1e15,
+              "step budget: most step attempts (RK4 steps; DP45 accepted + rejected); beyond it "
+              "the run ends with RUN_STATUS_STEP_LIMIT");
 
   add_integer("stop.semicycles", 1, 1000, "STOP_SEMICYCLES: number of reversals of phi1dot");
   add("stop.final_time_s", "s", kPositive, "STOP_FINAL_TIME: end time");

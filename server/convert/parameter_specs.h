@@ -23,7 +23,7 @@ struct ParameterSpec {
   double max;        // +inf when unbounded
   bool min_exclusive;
   bool max_exclusive;
-  bool integer;  // uint32 fields
+  bool integer;  // uint32 / uint64 fields
   std::string description;
 };
 

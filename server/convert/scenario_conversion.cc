@@ -145,6 +145,7 @@ SolverOptions ResolveSolver(const v1::SolverOptions& in) {
   if (in.has_absolute_tolerance()) o.absolute_tolerance = in.absolute_tolerance();
   if (in.has_max_step_s()) o.max_step = in.max_step_s();
   if (in.has_min_step_s()) o.min_step = in.min_step_s();
+  if (in.has_max_step_attempts()) o.max_step_attempts = in.max_step_attempts();
   return o;
 }
 
@@ -272,6 +273,7 @@ v1::Scenario ToMessage(const Scenario& scenario, std::string_view label) {
   so.set_absolute_tolerance(o.absolute_tolerance);
   so.set_max_step_s(o.max_step);
   so.set_min_step_s(o.min_step);
+  so.set_max_step_attempts(o.max_step_attempts);
 
   const StopCondition& st = scenario.stop;
   v1::StopCondition& sm = *out.mutable_stop();

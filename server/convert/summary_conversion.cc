@@ -23,6 +23,8 @@ v1::RunStatus RunStatusToMessage(RunStatus status) {
       return v1::RUN_STATUS_CANCELLED;
     case RunStatus::kTimeLimit:
       return v1::RUN_STATUS_TIME_LIMIT;
+    case RunStatus::kStepLimit:
+      return v1::RUN_STATUS_STEP_LIMIT;
   }
   return v1::RUN_STATUS_UNSPECIFIED;
 }

@@ -12,6 +12,7 @@ add_library(swingplate_solver STATIC
   sample_selection.cc
   scenario.cc
   simulation.cc
+  work_bound.cc
 )
 target_include_directories(swingplate_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(swingplate_solver PUBLIC Eigen3::Eigen swingplate_status)

@@ -70,6 +70,9 @@ Status ValidateScenario(const Scenario& s) {
       return Status::InvalidArgument("solver.min_step_s", "must be in (0, solver.max_step_s]");
   }
 
+  if (o.max_step_attempts < 1)
+    return Status::InvalidArgument("solver.max_step_attempts", "must be >= 1");
+
   const StopCondition& st = s.stop;
   if (st.kind == StopCondition::Kind::kSemicycles && (st.semicycles < 1 || st.semicycles > 1000))
     return Status::InvalidArgument("stop.semicycles", "must be in 1..1000");

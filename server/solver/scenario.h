@@ -8,6 +8,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 
 #include "solver/parameters.h"
 #include "status/status.h"
@@ -62,6 +63,15 @@ struct SolverOptions {
   double absolute_tolerance = 1e-10;  // DP45 error control
   double max_step = 1e-3;             // DP45 [s]
   double min_step = 1e-9;             // DP45 [s]; below it the run fails
+  // Step budget: the most step attempts the run may make, >= 1. An attempt is
+  // one application of the integrator's formula from the current accepted
+  // state (RK4: one step; DP45: one trial step, accepted, rejected by the
+  // error test or failed in a friction solve), i.e. the work actually done;
+  // the evaluation at t = 0 is not one. A run whose stop condition is not
+  // reached within the budget ends with RunStatus::kStepLimit at the last
+  // accepted step. The default (1e8 attempts, minutes of one core) bounds a
+  // run that nobody limited; a service lowers it to its own limit.
+  std::uint64_t max_step_attempts = 100'000'000;
 };
 
 struct StopCondition {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -27,6 +28,8 @@ std::string_view RunStatusName(RunStatus s) {
       return "cancelled";
     case RunStatus::kTimeLimit:
       return "time_limit";
+    case RunStatus::kStepLimit:
+      return "step_limit";
   }
   return "unknown";
 }
@@ -244,6 +247,8 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
     Vector6 signs = eom.last().signs;
     double h = nominal_step;
     State y_next, k_next;
+    std::uint64_t attempts = 0;  // against opt.max_step_attempts (see SolverOptions)
+    bool budget_spent = false;
     while (true) {
       if (sink && sink->ShouldStop()) {
         summary.status = RunStatus::kCancelled;
@@ -265,10 +270,16 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
       bool ok = false;
       eom.BeginStep();
       if (!adaptive) {
-        ok = RungeKutta4Step(f, step, y, k1, &y_next, &k_next);
+        budget_spent = attempts == opt.max_step_attempts;
+        if (!budget_spent) {
+          ++attempts;
+          ok = RungeKutta4Step(f, step, y, k1, &y_next, &k_next);
+        }
       } else {
         bool at_min_step = false;
         while (true) {
+          if ((budget_spent = attempts == opt.max_step_attempts)) break;
+          ++attempts;
           double err = 0.0;
           eom.BeginAttempt();
           ok = DormandPrinceStep(f, step, y, k1, opt.relative_tolerance, opt.absolute_tolerance,
@@ -299,6 +310,14 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
             at_min_step = true;
           }
         }
+      }
+      if (budget_spent) {
+        summary.status = RunStatus::kStepLimit;
+        summary.message =
+            "the step budget solver.max_step_attempts = " + std::to_string(opt.max_step_attempts) +
+            " attempts ran out at t = " + std::to_string(t) + " s, before the stop condition";
+        summary.failure_time = t;
+        break;
       }
       if (!ok) {
         if (adaptive && failure == FrictionOutcome::kConverged) {

@@ -22,6 +22,7 @@ enum class RunStatus {
   kInvalid,          // the scenario was rejected (see Status)
   kCancelled,        // the sink asked to stop
   kTimeLimit,        // stop condition not reached before max_time
+  kStepLimit,        // the step budget SolverOptions::max_step_attempts ran out first
 };
 std::string_view RunStatusName(RunStatus s);
 

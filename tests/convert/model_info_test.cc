@@ -50,7 +50,7 @@ TEST(ModelInfo, ListsEveryNumericScenarioFieldOnce) {
   EXPECT_EQ(paths.size(), by_field.size());
   EXPECT_EQ(
       paths.size(),
-      69u);  // 8 model + 6 plate + 3 x 7 link + 6 x 2 hinge + 6 + 6 initial + 7 solver + 3 stop
+      70u);  // 8 model + 6 plate + 3 x 7 link + 6 x 2 hinge + 6 + 6 initial + 8 solver + 3 stop
   for (const std::string& path : paths) {
     auto it = by_field.find(path);
     ASSERT_NE(it, by_field.end()) << path;
@@ -82,6 +82,7 @@ TEST(ModelInfo, DefaultsAreTheAsPrintedValues) {
   EXPECT_EQ(p.at("solver.step_s").default_value(), 1e-3);
   EXPECT_EQ(p.at("solver.friction_tolerance_nm").default_value(), 1e-9);
   EXPECT_EQ(p.at("solver.friction_max_iterations").default_value(), 100.0);
+  EXPECT_EQ(p.at("solver.max_step_attempts").default_value(), 1e8);
   EXPECT_EQ(p.at("stop.semicycles").default_value(), 1.0);
   EXPECT_EQ(p.at("stop.max_time_s").default_value(), 20.0);
 }
@@ -100,8 +101,8 @@ TEST(ModelInfo, RangesAreTheEnforcedRules) {
   int bounded = 0;
   for (const v1::ParameterInfo& p : info.parameters()) {
     SCOPED_TRACE(p.field());
-    const bool integer =
-        p.field() == "solver.friction_max_iterations" || p.field() == "stop.semicycles";
+    const bool integer = p.field() == "solver.friction_max_iterations" ||
+                         p.field() == "stop.semicycles" || p.field() == "solver.max_step_attempts";
     EXPECT_EQ(Rejects(p.field(), p.default_value()), "(accepted)");
     if (std::isfinite(p.min())) {
       ++bounded;

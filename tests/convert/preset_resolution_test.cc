@@ -192,6 +192,7 @@ TEST(SolverOptions, DefaultsAndEnums) {
   EXPECT_EQ(d.solver.relative_tolerance, 1e-8);
   EXPECT_EQ(d.solver.absolute_tolerance, 1e-10);
   EXPECT_EQ(d.solver.max_step, 1e-3);
+  EXPECT_EQ(d.solver.max_step_attempts, 100'000'000u);
   EXPECT_EQ(d.stop.kind, StopCondition::Kind::kFirstSemicycle);
   EXPECT_EQ(d.stop.semicycles, 1);
   EXPECT_EQ(d.stop.max_time, 20.0);
@@ -199,7 +200,8 @@ TEST(SolverOptions, DefaultsAndEnums) {
   const Scenario s = Resolve(R"({"solver": {"friction_method": "FRICTION_METHOD_NEWTON",
       "integrator": "INTEGRATOR_DORMAND_PRINCE_45", "formulation": "FORMULATION_NEWTON_EULER",
       "friction_tolerance_nm": 1e-11, "friction_max_iterations": 40, "step_s": 5e-4,
-      "relative_tolerance": 1e-9, "absolute_tolerance": 1e-12, "max_step_s": 2e-3},
+      "relative_tolerance": 1e-9, "absolute_tolerance": 1e-12, "max_step_s": 2e-3,
+      "max_step_attempts": "123456789012345"},
       "stop": {"kind": "STOP_SEMICYCLES", "semicycles": 3, "max_time_s": 5}})");
   EXPECT_EQ(s.solver.friction_method, FrictionMethod::kNewton);
   EXPECT_EQ(s.solver.integrator, IntegratorKind::kDormandPrince45);
@@ -210,6 +212,7 @@ TEST(SolverOptions, DefaultsAndEnums) {
   EXPECT_EQ(s.solver.relative_tolerance, 1e-9);
   EXPECT_EQ(s.solver.absolute_tolerance, 1e-12);
   EXPECT_EQ(s.solver.max_step, 2e-3);
+  EXPECT_EQ(s.solver.max_step_attempts, 123'456'789'012'345u);
   EXPECT_EQ(s.stop.kind, StopCondition::Kind::kSemicycles);
   EXPECT_EQ(s.stop.semicycles, 3);
   EXPECT_EQ(s.stop.max_time, 5.0);

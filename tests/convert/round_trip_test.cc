@@ -98,6 +98,7 @@ class RandomScenarios {
     if (Coin()) o.set_absolute_tolerance(Uniform(1e-14, 1e-6));
     if (Coin()) o.set_max_step_s(Uniform(1e-4, 0.1));
     if (Coin()) o.set_min_step_s(Uniform(1e-12, 1e-4));  // <= the smallest max_step above
+    if (Coin()) o.set_max_step_attempts(Coin() ? 1'000'000'000'000'000u : 1u + rng_() % 1'000'000u);
     v1::StopCondition& st = *m.mutable_stop();
     st.set_kind(static_cast<v1::StopKind>(Integer(0, 3)));
     if (Coin()) st.set_semicycles(static_cast<uint32_t>(Integer(1, 1000)));

@@ -69,6 +69,7 @@ void ExpectSameScenario(const Scenario& a, const Scenario& b, double relative) {
   ExpectClose(o.absolute_tolerance, r.absolute_tolerance, relative, "solver.absolute_tolerance");
   ExpectClose(o.max_step, r.max_step, relative, "solver.max_step");
   ExpectClose(o.min_step, r.min_step, relative, "solver.min_step");
+  EXPECT_EQ(o.max_step_attempts, r.max_step_attempts) << "solver.max_step_attempts";
 
   EXPECT_EQ(a.stop.kind, b.stop.kind);
   EXPECT_EQ(a.stop.semicycles, b.stop.semicycles);

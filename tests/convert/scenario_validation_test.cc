@@ -63,6 +63,10 @@ const InvalidCase kInvalidCases[] = {
     {"MinStepAboveMaxStep",
      R"({"solver": {"integrator": "INTEGRATOR_DORMAND_PRINCE_45", "min_step_s": 2e-3, "max_step_s": 1e-3}})",
      "solver.min_step_s"},
+    // Step budget: 1..1e15 attempts (exact as doubles).
+    {"ZeroStepBudget", R"({"solver": {"max_step_attempts": 0}})", "solver.max_step_attempts"},
+    {"StepBudgetAbove1e15", R"({"solver": {"max_step_attempts": "1000000000000001"}})",
+     "solver.max_step_attempts"},
     // Hinge spacing: b1 + b2 <= 0, directly or through Db.
     {"HingeSpacingSumNegative", R"({"model": {"plate": {"b1_m": 0.5, "b2_m": -0.5}}})",
      "model.plate.b2_m"},

@@ -150,6 +150,7 @@ TEST(SummaryConversion, StatusesMapOneToOne) {
       {RunStatus::kInvalid, v1::RUN_STATUS_INVALID},
       {RunStatus::kCancelled, v1::RUN_STATUS_CANCELLED},
       {RunStatus::kTimeLimit, v1::RUN_STATUS_TIME_LIMIT},
+      {RunStatus::kStepLimit, v1::RUN_STATUS_STEP_LIMIT},
   };
   for (const auto& [solver, api] : map) {
     Summary s;

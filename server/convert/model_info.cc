@@ -36,7 +36,8 @@ v1::ModelInfo BuildModelInfo() {
   v1::PresetInfo& reproduction = *info.add_presets();
   reproduction.set_name(std::string(PresetName(Preset::kPaperReproduction)));
   reproduction.set_description(
-      "the setting that reproduces the paper's figures (docs/model.md readings 2-3): J_k = 0.714 kg m^2 "
+      "the setting that reproduces the paper's figures (docs/model.md readings 2-3): J_k = 0.714 "
+      "kg m^2 "
       "from the "
       "stated Je = 3005.892 kg m^2, and every spring starting delta_l_m shorter than in static "
       "equilibrium "

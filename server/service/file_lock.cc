@@ -33,9 +33,9 @@ Result<std::unique_ptr<FileLock>> FileLock::Acquire(const std::string& path) {
     const std::string holder = ReadHolder(fd);
     close(fd);
     if (error == EWOULDBLOCK) {
-      return Status::FailedPrecondition(
-          "held by another process" + (holder.empty() ? std::string() : " (pid " + holder + ")") +
-          " through " + path);
+      return Status::FailedPrecondition("held by another process" +
+                                        (holder.empty() ? std::string() : " (pid " + holder + ")") +
+                                        " through " + path);
     }
     return Status::FailedPrecondition("cannot lock " + path + ": " + std::strerror(error));
   }

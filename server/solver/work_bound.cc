@@ -23,7 +23,9 @@ std::uint64_t SaturatingCeil(double x) {
   return c < kTwoTo64 ? static_cast<std::uint64_t>(c) : kMax;
 }
 
-std::uint64_t SaturatingAdd(std::uint64_t a, std::uint64_t b) { return a > kMax - b ? kMax : a + b; }
+std::uint64_t SaturatingAdd(std::uint64_t a, std::uint64_t b) {
+  return a > kMax - b ? kMax : a + b;
+}
 
 std::uint64_t SaturatingMultiply(std::uint64_t a, std::uint64_t b) {
   return b != 0 && a > kMax / b ? kMax : a * b;
@@ -37,7 +39,8 @@ RunWork WorstCaseWork(const Scenario& s) {
   const SolverOptions& o = s.solver;
   const bool rk4 = o.integrator == IntegratorKind::kRungeKutta4;
   std::uint64_t attempts = o.max_step_attempts;
-  if (rk4) attempts = std::min(attempts, SaturatingAdd(SaturatingCeil(SimulatedTimeLimit(s) / o.step), 1));
+  if (rk4)
+    attempts = std::min(attempts, SaturatingAdd(SaturatingCeil(SimulatedTimeLimit(s) / o.step), 1));
   RunWork w;
   w.attempts = attempts;
   w.samples = SaturatingAdd(attempts, 1);

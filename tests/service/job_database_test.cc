@@ -23,7 +23,8 @@ v1::Job SubmitAndWait(v1::JobService::Stub& jobs, const std::string& request_id,
   v1::SubmitJobRequest request;
   request.set_request_id(request_id);
   *request.mutable_sweep() = LinearSweep(ScenarioMessage(0.05), "stiffness", 1e8, 6e8, points);
-  for (const std::string channel : {"t", "N2"}) *request.mutable_history()->add_channels() = channel;
+  for (const std::string channel : {"t", "N2"})
+    *request.mutable_history()->add_channels() = channel;
   v1::Job job;
   grpc::ClientContext context;
   EXPECT_TRUE(jobs.SubmitJob(&context, request, &job).ok());
@@ -73,7 +74,8 @@ TEST(JobDatabaseTest, ADamagedFileIsRefusedAtStartWithWhatToDo) {
     ASSERT_EQ(server.Wait(), 0);
   }
   // A clean shutdown leaves everything in the main file (no WAL to replay).
-  EXPECT_TRUE(!std::filesystem::exists(db + "-wal") || std::filesystem::file_size(db + "-wal") == 0);
+  EXPECT_TRUE(!std::filesystem::exists(db + "-wal") ||
+              std::filesystem::file_size(db + "-wal") == 0);
   const uintmax_t size = std::filesystem::file_size(db);
   ASSERT_GT(size, 64u << 10) << "too small to damage in the middle";
   {

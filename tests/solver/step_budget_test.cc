@@ -115,12 +115,14 @@ TEST(WorstCaseWork, Rk4BoundIsNeverBelowTheStepsTaken) {
   // Random end times and steps (short runs): the bound holds with the
   // shortened last step and with n h rounding either way around T.
   std::mt19937 rng(7);
-  std::uniform_real_distribution<double> steps(1.0, 40.0), h(1e-5, 1e-3);  // RK4 is stable below ~3e-3 here
+  std::uniform_real_distribution<double> steps(1.0, 40.0),
+      h(1e-5, 1e-3);  // RK4 is stable below ~3e-3 here
   for (int trial = 0; trial < 40; ++trial) {
     Scenario s = PaperScenario(Preset::kPaperReproduction, 5e8, 0.0, 0.0);
     s.solver.step = h(rng);
     s.stop.kind = StopCondition::Kind::kFinalTime;
-    s.stop.final_time = trial % 4 == 0 ? s.solver.step * (trial / 4 + 1) : s.solver.step * steps(rng);
+    s.stop.final_time =
+        trial % 4 == 0 ? s.solver.step * (trial / 4 + 1) : s.solver.step * steps(rng);
     const Result<Summary> out = Simulate(s);
     ASSERT_TRUE(out.ok());
     ASSERT_EQ(out->status, RunStatus::kOk);
@@ -167,7 +169,7 @@ TEST(WorstCaseWork, SaturatesInsteadOfOverflowing) {
   EXPECT_EQ(SaturatingCeil(-3.5), 0u);
   EXPECT_EQ(SaturatingCeil(2.25), 3u);
   EXPECT_EQ(SaturatingCeil(18446744073709549568.0), 18446744073709549568u);  // 2^64 - 2^11
-  EXPECT_EQ(SaturatingCeil(18446744073709551616.0), kMax);                  // 2^64
+  EXPECT_EQ(SaturatingCeil(18446744073709551616.0), kMax);                   // 2^64
   EXPECT_EQ(SaturatingCeil(std::numeric_limits<double>::infinity()), kMax);
   EXPECT_EQ(SaturatingCeil(std::numeric_limits<double>::quiet_NaN()), kMax);
   EXPECT_EQ(SaturatingAdd(kMax - 1, 1), kMax);

@@ -8,6 +8,7 @@ add_library(swingplate_service STATIC
   file_lock.cc
   health_service.cc
   history_layout.cc
+  job_cost.cc
   job_manager.cc
   job_service.cc
   point_runner.cc

@@ -2,22 +2,27 @@
 
 #include <google/protobuf/util/message_differencer.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <random>
 #include <vector>
 
 #include "service/call_log.h"
+#include "service/job_cost.h"
 #include "service/point_runner.h"
 #include "service/progress_clock.h"
 #include "service/rpc_errors.h"
 #include "service/sweep_plan.h"
 #include "service/task_window.h"
+#include "solver/work_bound.h"
 
 namespace swingplate::service {
 namespace {
 
 constexpr size_t kMaxRequestIdLength = 128;
+// The housekeeping thread looks at least this often (deadlines wake it sooner).
+constexpr std::chrono::seconds kHousekeepingPeriod{60};
 
 double UnixNow() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
@@ -62,36 +67,117 @@ grpc::Status FromStore(const Status& s) { return ToGrpcStatus(s, ""); }
 }  // namespace
 
 struct JobManager::RunningJob {
-  RunningJob(SweepPlan p, PointOptions o, const v1::Job& j, uint64_t done_before)
+  RunningJob(SweepPlan p, PointOptions o, const v1::Job& j, uint64_t done_before,
+             uint64_t bytes_bound, uint64_t bytes_stored, Clock::time_point wall_deadline)
       : plan(std::move(p)),
         options(std::move(o)),
         clock(plan.size(), done_before, j.progress().elapsed_s()),
+        bound(bytes_bound),
+        deadline(wall_deadline),
         job(j),
-        done(done_before) {}
+        done(done_before),
+        stored(bytes_stored) {}
 
   const SweepPlan plan;
   const PointOptions options;
   const ProgressClock clock;
+  const uint64_t bound;              // bytes it may store (job_cost.h)
+  const Clock::time_point deadline;  // max_job_wall_s
   std::atomic<bool> stop{false};
   std::shared_ptr<TaskWindow> window;
 
   std::mutex mu;  // guards the fields below and orders this job's store writes
   v1::Job job;
   uint64_t done;
+  uint64_t stored;  // bytes stored so far
   std::string error;
   bool cancelled = false;
   bool paused = false;
 };
 
-JobManager::JobManager(JobStore* store, const ServiceEnvironment* env) : store_(store), env_(env) {}
+JobManager::JobManager(JobStore* store, const ServiceEnvironment* env) : store_(store), env_(env) {
+  housekeeper_ = std::thread([this] { Housekeep(); });
+}
 
 JobManager::~JobManager() { Pause(); }
 
-grpc::Status JobManager::Validate(const v1::SubmitJobRequest& request) const {
-  SweepPlan plan;
+JobManager::Clock::time_point JobManager::WallDeadline(double elapsed_before_s) const {
+  // Capped at a year so that the time point cannot overflow.
+  const double left = std::clamp(env_->limits.max_job_wall_s - elapsed_before_s, 0.0, 3.2e7);
+  return Clock::now() +
+         std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(left));
+}
+
+void JobManager::Housekeep() {
+  std::unique_lock<std::mutex> lock(mu_);
+  while (!paused_) {
+    Clock::time_point next = Clock::now() + kHousekeepingPeriod;
+    for (const auto& [id, job] : running_) {
+      if (!job->stop.load()) next = std::min(next, job->deadline);
+    }
+    housekeeping_cv_.wait_until(lock, next);
+    if (paused_) return;
+    lock.unlock();
+    ExpireOverdue(Clock::now());
+    lock.lock();
+  }
+}
+
+void JobManager::ExpireOverdue(Clock::time_point now) {
+  std::vector<std::shared_ptr<RunningJob>> overdue;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    for (const auto& [id, job] : running_) {
+      if (job->deadline <= now && !job->stop.load()) overdue.push_back(job);
+    }
+  }
+  for (const std::shared_ptr<RunningJob>& job : overdue) {
+    std::shared_ptr<TaskWindow> window;
+    {
+      std::lock_guard<std::mutex> lock(job->mu);
+      if (job->cancelled || job->paused || job->stop.load()) continue;
+      // Finished() turns the job FAILED with this error; the points stored
+      // before are kept, the ones running now are stopped within a step.
+      job->error = "max_job_wall_s: the job ran for " +
+                   FormatNumber(job->clock.Make(job->done).elapsed_s()) + " s, limit " +
+                   FormatNumber(env_->limits.max_job_wall_s) + " s; " + std::to_string(job->done) +
+                   " of " + std::to_string(job->clock.total()) + " points finished and are kept";
+      job->stop.store(true);
+      window = job->window;
+      Log(LogLevel::kWarning, "job over its wall time", {{"job_id", job->job.job_id()}});
+    }
+    if (window) window->Stop();
+  }
+}
+
+grpc::Status JobManager::Validate(const v1::SubmitJobRequest& request, SweepPlan* plan,
+                                  JobCost* cost) const {
   PointOptions options;
-  if (grpc::Status s = BuildJobPlan(request, env_->limits, &plan, &options); !s.ok()) return s;
-  return plan.ValidatePoints(env_->limits);
+  if (grpc::Status s = BuildJobPlan(request, env_->limits, plan, &options); !s.ok()) return s;
+  if (grpc::Status s = plan->ValidatePoints(env_->limits); !s.ok()) return s;
+  *cost = BoundJobCost(request, *plan, options);
+  return CheckJobCost(*cost, env_->limits);
+}
+
+grpc::Status JobManager::CheckStoreQuota(const JobCost& cost) {
+  Result<uint64_t> stored = store_->TotalBytes();
+  if (!stored.ok()) return FromStore(stored.status());
+  uint64_t reserved = 0;  // what running jobs may still add
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    for (const auto& [id, job] : running_) {
+      std::lock_guard<std::mutex> job_lock(job->mu);
+      if (job->bound > job->stored) reserved = SaturatingAdd(reserved, job->bound - job->stored);
+    }
+  }
+  const uint64_t total = SaturatingAdd(SaturatingAdd(*stored, reserved), cost.bytes);
+  if (total <= env_->limits.max_stored_job_bytes) return grpc::Status::OK;
+  return ResourceExhausted(
+      "max_stored_job_bytes",
+      "the job database holds " + std::to_string(*stored) + " bytes and running jobs may add " +
+          std::to_string(reserved) + "; this job may store up to " + std::to_string(cost.bytes) +
+          ", limit " + std::to_string(env_->limits.max_stored_job_bytes) +
+          "; wait for running jobs, or for finished ones to be removed (retention)");
 }
 
 grpc::Status JobManager::Submit(const v1::SubmitJobRequest& request, v1::Job* job) {
@@ -114,7 +200,9 @@ grpc::Status JobManager::Submit(const v1::SubmitJobRequest& request, v1::Job* jo
   if (!existing.ok()) return FromStore(existing.status());
   if (existing->has_value()) return same_request(**existing, job);
 
-  if (grpc::Status s = Validate(request); !s.ok()) return s;
+  SweepPlan plan;
+  JobCost cost;
+  if (grpc::Status s = Validate(request, &plan, &cost); !s.ok()) return s;
 
   std::lock_guard<std::mutex> submit_lock(submit_mu_);
   {
@@ -126,9 +214,7 @@ grpc::Status JobManager::Submit(const v1::SubmitJobRequest& request, v1::Job* jo
                                    std::to_string(env_->limits.max_concurrent_jobs));
     }
   }
-  SweepPlan plan;
-  PointOptions options;
-  (void)BuildJobPlan(request, env_->limits, &plan, &options);
+  if (grpc::Status s = CheckStoreQuota(cost); !s.ok()) return s;
   StoredJob stored;
   stored.request = request;
   stored.job.set_job_id(NewJobId());
@@ -169,10 +255,14 @@ Status JobManager::Start(const StoredJob& stored) {
     pending.push_back(i);
   }
   const uint64_t done_before = plan.size() - pending.size();
+  Result<uint64_t> bytes = store_->JobBytes(job.job_id());
+  if (!bytes.ok()) return bytes.status();
+  const JobCost cost = BoundJobCost(stored.request, plan, options);
   job.set_state(v1::JOB_STATE_RUNNING);
   if (job.started_unix_s() == 0) job.set_started_unix_s(UnixNow());
   auto running =
-      std::make_shared<RunningJob>(std::move(plan), std::move(options), job, done_before);
+      std::make_shared<RunningJob>(std::move(plan), std::move(options), job, done_before,
+                                   cost.bytes, *bytes, WallDeadline(job.progress().elapsed_s()));
   running->job.mutable_progress()->CopyFrom(running->clock.Make(done_before));
   if (Status st = store_->UpdateJob(running->job); !st.ok()) return st;
   {
@@ -180,6 +270,7 @@ Status JobManager::Start(const StoredJob& stored) {
     if (paused_) return Status::Ok();  // stays RUNNING in the store; resumes next start
     running_[job.job_id()] = running;
   }
+  housekeeping_cv_.notify_all();  // a new deadline
   std::shared_ptr<TaskWindow> window = TaskWindow::Create(
       env_->pool, std::move(pending), env_->pool->size() + 1,
       [this, running](uint64_t i) { RunJobPoint(running, i); },
@@ -209,11 +300,19 @@ void JobManager::RunJobPoint(const std::shared_ptr<RunningJob>& job, uint64_t in
     // this mutex), so a watcher that sees the final state has seen them all
     // and GetJobResults returns the same set.
     if (job->cancelled) return;
+    const uint64_t bytes = result.ByteSizeLong();
+    if (s.ok() && job->stored + bytes > env_->limits.max_job_bytes) {
+      s = ResourceExhausted("max_job_bytes",
+                            "point " + std::to_string(index) + " would bring the job's stored " +
+                                "results to " + std::to_string(job->stored + bytes) +
+                                " bytes, limit " + std::to_string(env_->limits.max_job_bytes));
+    }
     if (s.ok()) {
       ++job->done;
       *job->job.mutable_progress() = job->clock.Make(job->done);
       Result<uint64_t> stored = store_->AddResult(job->job, result);
       if (!stored.ok()) s = FromStore(stored.status());
+      if (stored.ok()) job->stored += bytes;
     }
     if (!s.ok() && job->error.empty()) job->error = s.error_message();
   }
@@ -320,6 +419,11 @@ void JobManager::Pause() {
     std::lock_guard<std::mutex> lock(mu_);
     paused_ = true;
     running = running_;
+  }
+  housekeeping_cv_.notify_all();
+  {
+    std::lock_guard<std::mutex> lock(housekeeper_mu_);
+    if (housekeeper_.joinable()) housekeeper_.join();
   }
   for (auto& [id, job] : running) {
     std::shared_ptr<TaskWindow> window;

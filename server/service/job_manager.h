@@ -9,18 +9,30 @@
 // Watchers (WatchJob streams) subscribe to a job and are woken after each
 // stored result and state change; they read what they need from the store.
 //
+// Limits (service_limits.h): Submit() refuses a job whose bound (job_cost.h)
+// is over max_samples_per_call or max_job_bytes, or would bring the database
+// over max_stored_job_bytes; a point that would take a job's stored bytes over
+// max_job_bytes fails the job. A housekeeping thread (started by the
+// constructor, joined by Pause()) fails a job whose running time, counted
+// across restarts (Progress.elapsed_s), reaches max_job_wall_s: it ends FAILED
+// with an error naming the limit, its finished points kept.
+//
 // Thread safety: all public methods may be called from any thread.
 #pragma once
 
 #include <grpcpp/support/status.h>
 
+#include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
 
+#include "service/job_cost.h"
 #include "service/job_store.h"
 #include "service/service_environment.h"
 
@@ -55,7 +67,14 @@ class JobManager {
 
  private:
   struct RunningJob;
-  grpc::Status Validate(const v1::SubmitJobRequest& request) const;
+  using Clock = std::chrono::steady_clock;
+  // Builds and checks the plan (every point) and the job's cost bound.
+  grpc::Status Validate(const v1::SubmitJobRequest& request, SweepPlan* plan, JobCost* cost) const;
+  // max_stored_job_bytes for a new job of `cost`.
+  grpc::Status CheckStoreQuota(const JobCost& cost);
+  Clock::time_point WallDeadline(double elapsed_before_s) const;
+  void Housekeep();  // the housekeeping thread's loop
+  void ExpireOverdue(Clock::time_point now);
   // Starts (or resumes) `stored`; its plan was validated when it was submitted.
   Status Start(const StoredJob& stored);
   void RunJobPoint(const std::shared_ptr<RunningJob>& job, uint64_t index);
@@ -75,6 +94,9 @@ class JobManager {
   };
   std::map<uint64_t, Watcher> watchers_;
   uint64_t next_token_ = 1;
+  std::condition_variable housekeeping_cv_;  // with mu_: paused_ or running_ changed
+  std::mutex housekeeper_mu_;                // joins the thread once
+  std::thread housekeeper_;                  // last: started when the rest exists
 };
 
 }  // namespace swingplate::service

@@ -77,6 +77,11 @@ class JobStore {
                                    std::string_view page_token) = 0;
   // Jobs QUEUED or RUNNING (to resume at startup, and for the concurrency limit).
   virtual Result<std::vector<StoredJob>> UnfinishedJobs() = 0;
+
+  // Bytes of the stored messages (job, request and results) of one job, and
+  // of all jobs: what the storage quotas count (service_limits.h).
+  virtual Result<uint64_t> JobBytes(std::string_view job_id) = 0;
+  virtual Result<uint64_t> TotalBytes() = 0;
 };
 
 }  // namespace swingplate::service

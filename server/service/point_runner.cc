@@ -12,9 +12,6 @@
 namespace swingplate::service {
 namespace {
 
-// Bytes a PointResult needs besides its history data (summary, parameters).
-constexpr uint64_t kPointOverheadBytes = 16 << 10;
-
 // Records every `stride`-th sample's selected channels, up to a cap.
 class HistoryRecorder final : public SampleSink {
  public:

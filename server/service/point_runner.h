@@ -31,6 +31,8 @@ struct PointOptions {
 };
 
 inline constexpr uint64_t kMaxRecordedValues = uint64_t{1} << 21;  // 16 MiB of doubles
+// Bytes a PointResult needs besides its history data (summary, parameters).
+inline constexpr uint64_t kPointOverheadBytes = 16 << 10;
 
 // Checks what can be checked before any point runs (the history of one point
 // must fit in a message when max_samples bounds it).

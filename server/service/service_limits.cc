@@ -14,6 +14,9 @@ v1::Limits ServiceLimits::ToMessage() const {
   m.set_max_concurrent_jobs(max_concurrent_jobs);
   m.set_max_message_bytes(max_message_bytes);
   m.set_max_scenarios_per_evaluate(max_scenarios_per_evaluate);
+  m.set_max_job_bytes(max_job_bytes);
+  m.set_max_stored_job_bytes(max_stored_job_bytes);
+  m.set_max_job_wall_s(max_job_wall_s);
   return m;
 }
 

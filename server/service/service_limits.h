@@ -30,6 +30,14 @@ struct ServiceLimits {
   // Solver runs of one Evaluate call, counting 2 perturbed runs per
   // sensitivity parameter and scenario.
   uint32_t max_scenarios_per_evaluate = 1000;
+  // Bytes one job may store (its results with their histories, by the bound
+  // of job_cost.h at SubmitJob, and as they are written), and all jobs in the
+  // job database together (what it holds plus what running jobs may add).
+  uint64_t max_job_bytes = uint64_t{2} << 30;
+  uint64_t max_stored_job_bytes = uint64_t{8} << 30;
+  // Running time of one job (across restarts); a job over it ends FAILED,
+  // its finished points kept.
+  double max_job_wall_s = 86400.0;
 
   v1::Limits ToMessage() const;
 };

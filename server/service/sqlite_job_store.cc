@@ -387,4 +387,29 @@ Result<std::vector<StoredJob>> SqliteJobStore::UnfinishedJobs() {
   return out;
 }
 
+Result<uint64_t> SqliteJobStore::SumBytes(const char* sql, std::string_view job_id) {
+  std::lock_guard<std::mutex> lock(mu_);
+  Statement q(db_, sql);
+  if (!job_id.empty()) q.Bind(1, job_id).Bind(2, job_id);
+  uint64_t bytes = 0;
+  // length() of a blob reads its size from the record header, not the blob.
+  if (q.Step()) bytes = static_cast<uint64_t>(q.Int(0));
+  if (!q.ok()) return q.error();
+  return bytes;
+}
+
+Result<uint64_t> SqliteJobStore::JobBytes(std::string_view job_id) {
+  return SumBytes(
+      "SELECT COALESCE((SELECT SUM(length(job) + length(request)) FROM jobs WHERE job_id = ?), 0)"
+      " + COALESCE((SELECT SUM(length(result)) FROM results WHERE job_id = ?), 0)",
+      job_id);
+}
+
+Result<uint64_t> SqliteJobStore::TotalBytes() {
+  return SumBytes(
+      "SELECT COALESCE((SELECT SUM(length(job) + length(request)) FROM jobs), 0)"
+      " + COALESCE((SELECT SUM(length(result)) FROM results), 0)",
+      "");
+}
+
 }  // namespace swingplate::service

@@ -43,10 +43,13 @@ class SqliteJobStore final : public JobStore {
   Result<JobPage> ListJobs(v1::JobState state, size_t page_size,
                            std::string_view page_token) override;
   Result<std::vector<StoredJob>> UnfinishedJobs() override;
+  Result<uint64_t> JobBytes(std::string_view job_id) override;
+  Result<uint64_t> TotalBytes() override;
 
  private:
   SqliteJobStore(sqlite3* db, std::unique_ptr<FileLock> lock) : lock_(std::move(lock)), db_(db) {}
   Result<std::optional<StoredJob>> GetJobWhere(const char* column, std::string_view value);
+  Result<uint64_t> SumBytes(const char* sql, std::string_view job_id);
 
   std::unique_ptr<FileLock> lock_;  // held for the store's life: one server per file
   std::mutex mu_;

@@ -17,6 +17,7 @@ foreach(test
     cpu_budget_test
     connection_age_test
     job_database_test
+    job_limits_test
     health_reflection_test)
   add_executable(service_${test} ${test}.cc)
   target_link_libraries(service_${test} PRIVATE swingplate_service_test_support GTest::gtest_main)

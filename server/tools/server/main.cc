@@ -109,6 +109,18 @@ int main(int argc, char** argv) {
   app.add_option("--max-scenarios-per-evaluate", limits.max_scenarios_per_evaluate,
                  "solver runs per Evaluate call (2 more per sensitivity parameter)")
       ->capture_default_str();
+  app.add_option("--max-job-bytes", limits.max_job_bytes,
+                 "bytes one job may store (its results and histories; SubmitJob checks the "
+                 "job's bound first)")
+      ->capture_default_str();
+  app.add_option("--max-stored-job-bytes", limits.max_stored_job_bytes,
+                 "bytes all jobs in the job database may take together")
+      ->capture_default_str();
+  app.add_option("--max-job-wall-time", limits.max_job_wall_s,
+                 "seconds a job may run (across restarts); beyond it the job ends FAILED, its "
+                 "finished points kept")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

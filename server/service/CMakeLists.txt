@@ -1,6 +1,7 @@
 # The gRPC service layer: handlers, worker pool, streaming, sweeps, jobs and
 # their SQLite store. Depends on the converter (proto <-> solver) and the solver.
 add_library(swingplate_service STATIC
+  call_guard.cc
   call_log.cc
   column_batch.cc
   cpu_budget.cc
@@ -11,6 +12,7 @@ add_library(swingplate_service STATIC
   job_cost.cc
   job_manager.cc
   job_service.cc
+  parse_failure_interceptor.cc
   point_runner.cc
   reflection_service.cc
   rpc_errors.cc

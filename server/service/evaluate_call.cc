@@ -13,6 +13,7 @@
 
 #include "convert/field_paths.h"
 #include "convert/scenario_conversion.h"
+#include "service/call_guard.h"
 #include "service/call_log.h"
 #include "service/rpc_errors.h"
 #include "service/scenario_run.h"
@@ -49,16 +50,13 @@ class EvaluateReactor final : public grpc::ServerUnaryReactor {
         record_("Evaluate", static_cast<uint64_t>(request.scenarios_size())) {}
 
   void Start() {
-    if (grpc::Status s = Plan(); !s.ok()) return FinishWith(s);
-    std::vector<uint64_t> items(runs_.size());
-    std::iota(items.begin(), items.end(), uint64_t{0});
-    std::shared_ptr<TaskWindow> window = TaskWindow::Create(
-        env_.pool, std::move(items), env_.pool->size() + 1,
-        [this](uint64_t i) {
-          RunSpec& run = runs_[i];
-          run.summary = RunToSummary(run.scenario, run.label, &stop_);
-        },
-        [this](bool stopped) { Complete(stopped); });
+    if (grpc::Status s = Guard("Evaluate", [this] { return Plan(); }); !s.ok()) {
+      return FinishWith(s);
+    }
+    std::shared_ptr<TaskWindow> window;
+    if (grpc::Status s = Guard("Evaluate", [&] { window = MakeWindow(); }); !s.ok()) {
+      return FinishWith(s);
+    }
     {
       std::lock_guard<std::mutex> lock(window_mu_);
       window_ = window;
@@ -66,7 +64,39 @@ class EvaluateReactor final : public grpc::ServerUnaryReactor {
     window->Pump();  // may finish the call: no member access after this
   }
 
-  void OnCancel() override {
+  void OnCancel() override { StopRuns(); }
+
+  void OnDone() override {
+    record_.Done(status_);
+    delete this;
+  }
+
+ private:
+  std::shared_ptr<TaskWindow> MakeWindow() {
+    std::vector<uint64_t> items(runs_.size());
+    std::iota(items.begin(), items.end(), uint64_t{0});
+    return TaskWindow::Create(
+        env_.pool, std::move(items), env_.pool->size() + 1,
+        [this](uint64_t i) {
+          RunSpec& run = runs_[i];
+          grpc::Status s = Guard(
+              "Evaluate run", [&] { run.summary = RunToSummary(run.scenario, run.label, &stop_); });
+          if (!s.ok()) Fail(std::move(s));
+        },
+        [this](bool stopped) { Complete(stopped); });
+  }
+
+  // A run failed: the call ends with `status` (the first failure) once the
+  // runs in flight have returned.
+  void Fail(grpc::Status status) {
+    {
+      std::lock_guard<std::mutex> lock(window_mu_);
+      if (failure_.ok()) failure_ = std::move(status);
+    }
+    StopRuns();
+  }
+
+  void StopRuns() {
     stop_.store(true);
     std::shared_ptr<TaskWindow> window;
     {
@@ -76,12 +106,6 @@ class EvaluateReactor final : public grpc::ServerUnaryReactor {
     if (window) window->Stop();
   }
 
-  void OnDone() override {
-    record_.Done(status_);
-    delete this;
-  }
-
- private:
   grpc::Status Plan() {
     const int n = request_.scenarios_size();
     Violations violations;
@@ -196,9 +220,21 @@ class EvaluateReactor final : public grpc::ServerUnaryReactor {
 
   // Runs on the worker that finished the last run (or on the cancelling thread).
   void Complete(bool stopped) {
+    grpc::Status failure;
+    {
+      std::lock_guard<std::mutex> lock(window_mu_);
+      failure = failure_;
+    }
+    if (!failure.ok()) return FinishWith(std::move(failure));
     if (stopped || stop_.load()) {
       return FinishWith(grpc::Status(grpc::StatusCode::CANCELLED, "call cancelled"));
     }
+    grpc::Status status = Guard("Evaluate", [this] { return BuildResponse(); });
+    if (!status.ok()) response_->Clear();
+    FinishWith(std::move(status));
+  }
+
+  grpc::Status BuildResponse() {
     // Derivatives read the base summaries before they move into the response.
     std::vector<std::vector<double>> derivatives(base_runs_.size());
     for (const DerivativePlan& d : derivatives_) derivatives[d.scenario].push_back(Derivative(d));
@@ -217,13 +253,12 @@ class EvaluateReactor final : public grpc::ServerUnaryReactor {
     }
     const uint64_t bytes = response_->ByteSizeLong();
     if (bytes > env_.limits.max_message_bytes) {
-      response_->Clear();
-      return FinishWith(ResourceExhausted(
+      return ResourceExhausted(
           "max_message_bytes",
           "the response would take " + std::to_string(bytes) + " bytes, limit " +
-              std::to_string(env_.limits.max_message_bytes) + "; send fewer scenarios per call"));
+              std::to_string(env_.limits.max_message_bytes) + "; send fewer scenarios per call");
     }
-    FinishWith(grpc::Status::OK);
+    return grpc::Status::OK;
   }
 
   double Derivative(const DerivativePlan& d) const {
@@ -250,8 +285,9 @@ class EvaluateReactor final : public grpc::ServerUnaryReactor {
   std::vector<RunSpec> runs_;
   std::vector<DerivativePlan> derivatives_;
   std::vector<size_t> base_runs_;  // per scenario: its unperturbed run
-  std::mutex window_mu_;
+  std::mutex window_mu_;           // guards window_ and failure_
   std::shared_ptr<TaskWindow> window_;
+  grpc::Status failure_;  // the first run that threw
   grpc::Status status_;
 };
 

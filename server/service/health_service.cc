@@ -4,6 +4,7 @@
 #include <utility>
 #include <vector>
 
+#include "service/call_guard.h"
 #include "text/excerpt.h"
 
 namespace swingplate::service {
@@ -157,30 +158,34 @@ void HealthService::Unregister(HealthWatcher* watcher) {
 grpc::ServerUnaryReactor* HealthService::Check(grpc::CallbackServerContext* context,
                                                const HealthCheckRequest* request,
                                                HealthCheckResponse* response) {
+  // Not in the call log (probes would flood it); failures are logged by Guard.
   grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
-  const ServingStatus status = Status(request->service());
-  if (status == HealthCheckResponse::SERVICE_UNKNOWN) {
-    reactor->Finish(grpc::Status(grpc::StatusCode::NOT_FOUND,
-                                 "unknown service " + Excerpt(request->service())));
-  } else {
+  reactor->Finish(Guard("Health.Check", [&] {
+    const ServingStatus status = Status(request->service());
+    if (status == HealthCheckResponse::SERVICE_UNKNOWN) {
+      return grpc::Status(grpc::StatusCode::NOT_FOUND,
+                          "unknown service " + Excerpt(request->service()));
+    }
     response->set_status(status);
-    reactor->Finish(grpc::Status::OK);
-  }
+    return grpc::Status::OK;
+  }));
   return reactor;
 }
 
 grpc::ServerWriteReactor<HealthCheckResponse>* HealthService::Watch(
     grpc::CallbackServerContext* /*context*/, const HealthCheckRequest* request) {
-  auto* watcher = new HealthWatcher(this, request->service());
-  HealthWatcher::Action action = HealthWatcher::Action::kNone;
-  {
-    std::lock_guard<std::mutex> lock(mu_);
-    watchers_.insert(watcher);
-    action = watches_ended_ ? watcher->DecideEnd()
-                            : watcher->DecideSend(StatusLocked(request->service()));
-  }
-  watcher->Act(action);
-  return watcher;
+  return GuardStreamStart<HealthCheckResponse>("Health.Watch", [&] {
+    auto* watcher = new HealthWatcher(this, request->service());
+    HealthWatcher::Action action = HealthWatcher::Action::kNone;
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      watchers_.insert(watcher);
+      action = watches_ended_ ? watcher->DecideEnd()
+                              : watcher->DecideSend(StatusLocked(request->service()));
+    }
+    watcher->Act(action);
+    return watcher;
+  });
 }
 
 }  // namespace swingplate::service

@@ -8,6 +8,7 @@
 #include <random>
 #include <vector>
 
+#include "service/call_guard.h"
 #include "service/call_log.h"
 #include "service/job_cost.h"
 #include "service/point_runner.h"
@@ -287,7 +288,8 @@ Status JobManager::Start(const StoredJob& stored) {
 void JobManager::RunJobPoint(const std::shared_ptr<RunningJob>& job, uint64_t index) {
   if (job->stop.load()) return;
   v1::PointResult result;
-  grpc::Status s = RunPoint(job->plan, index, job->options, &job->stop, &result);
+  grpc::Status s = Guard(
+      "job point", [&] { return RunPoint(job->plan, index, job->options, &job->stop, &result); });
   if (job->stop.load() && result.summary().status() == v1::RUN_STATUS_CANCELLED) return;
   std::string job_id;
   std::shared_ptr<TaskWindow> window;

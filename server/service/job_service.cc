@@ -5,6 +5,7 @@
 #include <string>
 #include <utility>
 
+#include "service/call_guard.h"
 #include "service/call_log.h"
 #include "service/rpc_errors.h"
 #include "service/stream_outlet.h"
@@ -18,14 +19,6 @@ constexpr uint32_t kDefaultResultsPageSize = 1000, kMaxResultsPageSize = 10000;
 constexpr uint64_t kPageOverheadBytes = 64 << 10;
 // Results a watch reads from the store at a time.
 constexpr size_t kWatchReadAhead = 64;
-
-grpc::ServerUnaryReactor* FinishNow(grpc::CallbackServerContext* context, const char* method,
-                                    const grpc::Status& status) {
-  CallRecord(method, 0).Done(status);
-  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
-  reactor->Finish(status);
-  return reactor;
-}
 
 grpc::Status NotFound(const std::string& job_id) {
   return grpc::Status(grpc::StatusCode::NOT_FOUND, "job_id: no job \"" + job_id + "\"");
@@ -75,7 +68,7 @@ class WatchCall : public std::enable_shared_from_this<WatchCall> {
   void Run() {
     for (;;) {
       pending_.store(1);
-      Produce();
+      if (grpc::Status s = Guard("WatchJob", [this] { Produce(); }); !s.ok()) Close(std::move(s));
       if (pending_.fetch_sub(1) == 1) return;
     }
   }
@@ -149,85 +142,94 @@ class WatchCall : public std::enable_shared_from_this<WatchCall> {
 grpc::ServerUnaryReactor* JobServiceImpl::SubmitJob(grpc::CallbackServerContext* context,
                                                     const v1::SubmitJobRequest* request,
                                                     v1::Job* response) {
-  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
-  auto record = std::make_shared<CallRecord>("SubmitJob", 0);
-  JobManager* manager = manager_;
-  const bool queued = env_->control->Submit([manager, request, response, reactor, record] {
-    grpc::Status s = manager->Submit(*request, response);
-    record->set_scenarios(response->progress().total());
-    record->Done(s);
-    reactor->Finish(s);
+  return GuardUnaryStart(context, "SubmitJob", [&] {
+    grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
+    auto record = std::make_shared<CallRecord>("SubmitJob", 0);
+    JobManager* manager = manager_;
+    const bool queued = env_->control->Submit([manager, request, response, reactor, record] {
+      grpc::Status s = Guard("SubmitJob", [&] { return manager->Submit(*request, response); });
+      record->set_scenarios(response->progress().total());
+      record->Done(s);
+      reactor->Finish(s);
+    });
+    if (!queued) {
+      grpc::Status s(grpc::StatusCode::UNAVAILABLE, "server is shutting down");
+      record->Done(s);
+      reactor->Finish(s);
+    }
+    return reactor;
   });
-  if (!queued) {
-    grpc::Status s(grpc::StatusCode::UNAVAILABLE, "server is shutting down");
-    record->Done(s);
-    reactor->Finish(s);
-  }
-  return reactor;
 }
 
 grpc::ServerUnaryReactor* JobServiceImpl::GetJob(grpc::CallbackServerContext* context,
                                                  const v1::GetJobRequest* request,
                                                  v1::Job* response) {
-  return FinishNow(context, "GetJob", LoadJob(manager_->store(), request->job_id(), response));
+  return FinishUnary(context, "GetJob",
+                     [&] { return LoadJob(manager_->store(), request->job_id(), response); });
 }
 
 grpc::ServerWriteReactor<v1::JobUpdate>* JobServiceImpl::WatchJob(
     grpc::CallbackServerContext* /*context*/, const v1::WatchJobRequest* request) {
-  auto record = std::make_shared<CallRecord>("WatchJob", 0);
-  WatchOutlet::Endpoints ends =
-      WatchOutlet::Create(env_->stream_queue_messages, env_->writer,
-                          [record](const grpc::Status& s) { record->Done(s); });
-  auto call = std::make_shared<WatchCall>(manager_, env_, request->job_id(), request->from_index(),
-                                          ends.outlet);
-  call->Start();
-  return ends.reactor;
+  return GuardStreamStart<v1::JobUpdate>("WatchJob", [&] {
+    auto record = std::make_shared<CallRecord>("WatchJob", 0);
+    WatchOutlet::Endpoints ends =
+        WatchOutlet::Create(env_->stream_queue_messages, env_->writer,
+                            [record](const grpc::Status& s) { record->Done(s); });
+    grpc::Status s = Guard("WatchJob", [&] {
+      auto call = std::make_shared<WatchCall>(manager_, env_, request->job_id(),
+                                              request->from_index(), ends.outlet);
+      call->Start();
+    });
+    if (!s.ok()) ends.outlet->Close(std::move(s));
+    return ends.reactor;
+  });
 }
 
 grpc::ServerUnaryReactor* JobServiceImpl::CancelJob(grpc::CallbackServerContext* context,
                                                     const v1::CancelJobRequest* request,
                                                     v1::Job* response) {
-  return FinishNow(context, "CancelJob", manager_->Cancel(request->job_id(), response));
+  return FinishUnary(context, "CancelJob",
+                     [&] { return manager_->Cancel(request->job_id(), response); });
 }
 
 grpc::ServerUnaryReactor* JobServiceImpl::ListJobs(grpc::CallbackServerContext* context,
                                                    const v1::ListJobsRequest* request,
                                                    v1::ListJobsResponse* response) {
-  const uint32_t page_size =
-      request->page_size() == 0 ? kDefaultListPageSize : request->page_size();
-  if (page_size > kMaxListPageSize) {
-    return FinishNow(context, "ListJobs", InvalidArgument("page_size", "must be <= 1000"));
-  }
-  Result<JobPage> page =
-      manager_->store()->ListJobs(request->state(), page_size, request->page_token());
-  if (!page.ok()) return FinishNow(context, "ListJobs", ToGrpcStatus(page.status(), ""));
-  for (v1::Job& job : page->jobs) *response->add_jobs() = std::move(job);
-  response->set_next_page_token(page->next_page_token);
-  return FinishNow(context, "ListJobs", grpc::Status::OK);
+  return FinishUnary(context, "ListJobs", [&] {
+    const uint32_t page_size =
+        request->page_size() == 0 ? kDefaultListPageSize : request->page_size();
+    if (page_size > kMaxListPageSize) return InvalidArgument("page_size", "must be <= 1000");
+    Result<JobPage> page =
+        manager_->store()->ListJobs(request->state(), page_size, request->page_token());
+    if (!page.ok()) return ToGrpcStatus(page.status(), "");
+    for (v1::Job& job : page->jobs) *response->add_jobs() = std::move(job);
+    response->set_next_page_token(page->next_page_token);
+    return grpc::Status::OK;
+  });
 }
 
 grpc::ServerUnaryReactor* JobServiceImpl::GetJobResults(grpc::CallbackServerContext* context,
                                                         const v1::GetJobResultsRequest* request,
                                                         v1::GetJobResultsResponse* response) {
-  const uint32_t page_size =
-      request->page_size() == 0 ? kDefaultResultsPageSize : request->page_size();
-  if (page_size > kMaxResultsPageSize) {
-    return FinishNow(context, "GetJobResults", InvalidArgument("page_size", "must be <= 10000"));
-  }
-  if (grpc::Status s = LoadJob(manager_->store(), request->job_id(), response->mutable_job());
-      !s.ok()) {
-    return FinishNow(context, "GetJobResults", s);
-  }
-  const uint64_t max_bytes = env_->limits.max_message_bytes > 2 * kPageOverheadBytes
-                                 ? env_->limits.max_message_bytes - kPageOverheadBytes
-                                 : env_->limits.max_message_bytes / 2;
-  uint64_t next = 0;
-  Result<std::vector<v1::PointResult>> results = manager_->store()->ResultsByIndex(
-      request->job_id(), request->start_index(), page_size, max_bytes, &next);
-  if (!results.ok()) return FinishNow(context, "GetJobResults", ToGrpcStatus(results.status(), ""));
-  for (v1::PointResult& r : *results) *response->add_results() = std::move(r);
-  response->set_next_index(next);
-  return FinishNow(context, "GetJobResults", grpc::Status::OK);
+  return FinishUnary(context, "GetJobResults", [&] {
+    const uint32_t page_size =
+        request->page_size() == 0 ? kDefaultResultsPageSize : request->page_size();
+    if (page_size > kMaxResultsPageSize) return InvalidArgument("page_size", "must be <= 10000");
+    if (grpc::Status s = LoadJob(manager_->store(), request->job_id(), response->mutable_job());
+        !s.ok()) {
+      return s;
+    }
+    const uint64_t max_bytes = env_->limits.max_message_bytes > 2 * kPageOverheadBytes
+                                   ? env_->limits.max_message_bytes - kPageOverheadBytes
+                                   : env_->limits.max_message_bytes / 2;
+    uint64_t next = 0;
+    Result<std::vector<v1::PointResult>> results = manager_->store()->ResultsByIndex(
+        request->job_id(), request->start_index(), page_size, max_bytes, &next);
+    if (!results.ok()) return ToGrpcStatus(results.status(), "");
+    for (v1::PointResult& r : *results) *response->add_results() = std::move(r);
+    response->set_next_index(next);
+    return grpc::Status::OK;
+  });
 }
 
 }  // namespace swingplate::service

@@ -8,6 +8,7 @@
 #include "grpc/reflection/v1/reflection.grpc.pb.h"
 #include "grpc/reflection/v1alpha/reflection.grpc.pb.h"
 #include "service/api_descriptor_set.h"
+#include "service/call_guard.h"
 #include "text/excerpt.h"
 
 namespace swingplate::service {
@@ -49,11 +50,14 @@ class ReflectionReactor final : public grpc::ServerBidiReactor<Request, Response
       this->Finish(grpc::Status::OK);
       return;
     }
-    rv1::ServerReflectionRequest request;
-    ConvertInto(request_, &request);
-    rv1::ServerReflectionResponse response;
-    database_->Answer(request, &sent_, &response);
-    ConvertInto(response, &response_);
+    grpc::Status status = Guard("ServerReflectionInfo", [this] {
+      rv1::ServerReflectionRequest request;
+      ConvertInto(request_, &request);
+      rv1::ServerReflectionResponse response;
+      database_->Answer(request, &sent_, &response);
+      ConvertInto(response, &response_);
+    });
+    if (!status.ok()) return this->Finish(std::move(status));
     this->StartWrite(&response_);
   }
 

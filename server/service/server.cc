@@ -3,10 +3,12 @@
 #include <fstream>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include "service/call_log.h"
 #include "service/health_service.h"
 #include "service/job_service.h"
+#include "service/parse_failure_interceptor.h"
 #include "service/reflection_service.h"
 #include "service/simulation_service.h"
 
@@ -90,6 +92,9 @@ Result<std::unique_ptr<SwingplateServer>> SwingplateServer::Start(const ServerOp
   builder.RegisterService(s->health_.get());
   builder.RegisterService(s->reflection_v1_.get());
   builder.RegisterService(s->reflection_v1alpha_.get());
+  std::vector<std::unique_ptr<grpc::experimental::ServerInterceptorFactoryInterface>> interceptors;
+  interceptors.push_back(MakeParseFailureInterceptorFactory());
+  builder.experimental().SetInterceptorCreators(std::move(interceptors));
   s->server_ = builder.BuildAndStart();
   if (!s->server_ || s->port_ == 0) {
     s->jobs_->Pause();

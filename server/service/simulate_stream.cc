@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "convert/scenario_conversion.h"
+#include "service/call_guard.h"
 #include "service/call_log.h"
 #include "service/column_batch.h"
 #include "service/history_layout.h"
@@ -85,7 +86,11 @@ class SimulateCall : public std::enable_shared_from_this<SimulateCall> {
 
   void Schedule() {
     auto self = shared_from_this();
-    if (!env_.pool->Submit([self] { self->Produce(); })) {
+    if (!env_.pool->Submit([self] {
+          if (grpc::Status s = Guard("Simulate", [&] { self->Produce(); }); !s.ok()) {
+            self->outlet_->Close(std::move(s));
+          }
+        })) {
       outlet_->Close(grpc::Status(grpc::StatusCode::UNAVAILABLE, "server is shutting down"));
     }
   }
@@ -276,14 +281,11 @@ class SimulateCall : public std::enable_shared_from_this<SimulateCall> {
 
 }  // namespace
 
-grpc::ServerWriteReactor<v1::SimulateResponse>* StartSimulate(grpc::CallbackServerContext* context,
-                                                              const v1::SimulateRequest& request,
-                                                              const ServiceEnvironment& env) {
-  (void)context;
-  auto record = std::make_shared<CallRecord>("Simulate", 1);
-  Outlet::Endpoints ends = Outlet::Create(env.stream_queue_messages, env.writer,
-                                          [record](const grpc::Status& s) { record->Done(s); });
+namespace {
 
+// Everything after the outlet exists: validation, limits, the producer.
+void BeginSimulate(const v1::SimulateRequest& request, const ServiceEnvironment& env,
+                   const std::shared_ptr<Outlet>& outlet) {
   Violations violations;
   Result<Scenario> scenario = convert::ResolveScenario(request.scenario());
   if (!scenario.ok()) violations.Add(scenario.status(), "scenario");
@@ -294,31 +296,45 @@ grpc::ServerWriteReactor<v1::SimulateResponse>* StartSimulate(grpc::CallbackServ
     violations.Add("batch_size", "must be in 1.." + std::to_string(kMaxBatchSize));
   }
   if (!violations.empty()) {
-    ends.outlet->Close(violations.ToStatus());
-    return ends.reactor;
+    outlet->Close(violations.ToStatus());
+    return;
   }
   if (grpc::Status limit = CheckRunLimits(*scenario, env.limits, "scenario"); !limit.ok()) {
-    ends.outlet->Close(limit);
-    return ends.reactor;
+    outlet->Close(limit);
+    return;
   }
   const uint64_t batch_bytes =
       uint64_t{batch_size} * layout.channels.size() * sizeof(double) + kBatchOverheadBytes;
   if (batch_bytes > env.limits.max_message_bytes) {
-    ends.outlet->Close(ResourceExhausted(
+    outlet->Close(ResourceExhausted(
         "max_message_bytes", "a batch of " + std::to_string(batch_size) + " samples x " +
                                  std::to_string(layout.channels.size()) + " channels takes " +
                                  std::to_string(batch_bytes) + " bytes, limit " +
                                  std::to_string(env.limits.max_message_bytes)));
-    return ends.reactor;
+    return;
   }
   // Batches leave the solver row-major; the writing thread transposes them.
-  ends.outlet->SetPrepare([channels = layout.channels.size()](v1::SimulateResponse* response) {
+  outlet->SetPrepare([channels = layout.channels.size()](v1::SimulateResponse* response) {
     if (response->has_batch()) ToWireLayout(response->mutable_batch(), channels);
   });
   auto call = std::make_shared<SimulateCall>(
       env, std::move(scenario).value(), request.scenario().label(), std::move(layout), batch_size,
-      request.resume_from_sample(), request.include_events(), ends.outlet);
+      request.resume_from_sample(), request.include_events(), outlet);
   call->Schedule();
+}
+
+}  // namespace
+
+grpc::ServerWriteReactor<v1::SimulateResponse>* StartSimulate(grpc::CallbackServerContext* context,
+                                                              const v1::SimulateRequest& request,
+                                                              const ServiceEnvironment& env) {
+  (void)context;
+  auto record = std::make_shared<CallRecord>("Simulate", 1);
+  Outlet::Endpoints ends = Outlet::Create(env.stream_queue_messages, env.writer,
+                                          [record](const grpc::Status& s) { record->Done(s); });
+
+  grpc::Status s = Guard("Simulate", [&] { BeginSimulate(request, env, ends.outlet); });
+  if (!s.ok()) ends.outlet->Close(std::move(s));
   return ends.reactor;
 }
 

@@ -1,7 +1,7 @@
 #include "service/simulation_service.h"
 
 #include "convert/model_info.h"
-#include "service/call_log.h"
+#include "service/call_guard.h"
 #include "service/evaluate_call.h"
 #include "service/simulate_stream.h"
 #include "service/sweep_stream.h"
@@ -22,29 +22,30 @@ SimulationServiceImpl::SimulationServiceImpl(const ServiceEnvironment* env)
 
 grpc::ServerWriteReactor<v1::SimulateResponse>* SimulationServiceImpl::Simulate(
     grpc::CallbackServerContext* context, const v1::SimulateRequest* request) {
-  return StartSimulate(context, *request, *env_);
+  return GuardStreamStart<v1::SimulateResponse>(
+      "Simulate", [&] { return StartSimulate(context, *request, *env_); });
 }
 
 grpc::ServerUnaryReactor* SimulationServiceImpl::Evaluate(grpc::CallbackServerContext* context,
                                                           const v1::EvaluateRequest* request,
                                                           v1::EvaluateResponse* response) {
-  return StartEvaluate(context, *request, response, *env_);
+  return GuardUnaryStart(context, "Evaluate",
+                         [&] { return StartEvaluate(context, *request, response, *env_); });
 }
 
 grpc::ServerWriteReactor<v1::SweepResponse>* SimulationServiceImpl::RunSweep(
     grpc::CallbackServerContext* context, const v1::SweepRequest* request) {
-  return StartRunSweep(context, *request, *env_);
+  return GuardStreamStart<v1::SweepResponse>(
+      "RunSweep", [&] { return StartRunSweep(context, *request, *env_); });
 }
 
 grpc::ServerUnaryReactor* SimulationServiceImpl::GetModelInfo(
     grpc::CallbackServerContext* context, const v1::GetModelInfoRequest* /*request*/,
     v1::ModelInfo* response) {
-  CallRecord record("GetModelInfo", 0);
-  *response = model_info_;
-  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
-  reactor->Finish(grpc::Status::OK);
-  record.Done(grpc::Status::OK);
-  return reactor;
+  return FinishUnary(context, "GetModelInfo", [&] {
+    *response = model_info_;
+    return grpc::Status::OK;
+  });
 }
 
 }  // namespace swingplate::service

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "service/call_guard.h"
 #include "service/call_log.h"
 #include "service/point_runner.h"
 #include "service/progress_clock.h"
@@ -33,7 +34,11 @@ class SweepCall : public std::enable_shared_from_this<SweepCall> {
 
   void Schedule() {
     auto self = shared_from_this();
-    if (!env_.pool->Submit([self] { self->Prepare(); })) {
+    if (!env_.pool->Submit([self] {
+          if (grpc::Status s = Guard("RunSweep", [&] { self->Prepare(); }); !s.ok()) {
+            self->outlet_->Close(std::move(s));
+          }
+        })) {
       outlet_->Close(grpc::Status(grpc::StatusCode::UNAVAILABLE, "server is shutting down"));
     }
   }
@@ -75,8 +80,9 @@ class SweepCall : public std::enable_shared_from_this<SweepCall> {
   void RunOne(uint64_t index) {
     if (outlet_->cancelled()) return window_->Stop();
     v1::SweepResponse response;
-    grpc::Status s =
-        RunPoint(plan_, index, options_, outlet_->cancel_flag(), response.mutable_point());
+    grpc::Status s = Guard("RunSweep point", [&] {
+      return RunPoint(plan_, index, options_, outlet_->cancel_flag(), response.mutable_point());
+    });
     if (s.ok() && options_.history) {
       const uint64_t total = samples_sent_.fetch_add(response.point().history().samples().count()) +
                              response.point().history().samples().count();
@@ -132,16 +138,15 @@ class SweepCall : public std::enable_shared_from_this<SweepCall> {
 
 }  // namespace
 
-grpc::ServerWriteReactor<v1::SweepResponse>* StartRunSweep(grpc::CallbackServerContext* /*context*/,
-                                                           const v1::SweepRequest& request,
-                                                           const ServiceEnvironment& env) {
-  auto record = std::make_shared<CallRecord>("RunSweep", 0);
-  Outlet::Endpoints ends = Outlet::Create(env.stream_queue_messages, env.writer,
-                                          [record](const grpc::Status& s) { record->Done(s); });
+namespace {
+
+// Everything after the outlet exists: the plan, the options, the call.
+void BeginRunSweep(const v1::SweepRequest& request, const ServiceEnvironment& env,
+                   const std::shared_ptr<Outlet>& outlet, CallRecord* record) {
   SweepPlan plan;
   if (grpc::Status s = SweepPlan::Build(request.sweep(), "sweep", env.limits, &plan); !s.ok()) {
-    ends.outlet->Close(s);
-    return ends.reactor;
+    outlet->Close(s);
+    return;
   }
   record->set_scenarios(plan.size());
   PointOptions options;
@@ -151,16 +156,29 @@ grpc::ServerWriteReactor<v1::SweepResponse>* StartRunSweep(grpc::CallbackServerC
     Violations violations;
     options.layout = ParseHistoryOptions(request.history(), "history", &violations);
     if (!violations.empty()) {
-      ends.outlet->Close(violations.ToStatus());
-      return ends.reactor;
+      outlet->Close(violations.ToStatus());
+      return;
     }
     if (grpc::Status s = CheckPointOptions(options); !s.ok()) {
-      ends.outlet->Close(s);
-      return ends.reactor;
+      outlet->Close(s);
+      return;
     }
   }
-  auto call = std::make_shared<SweepCall>(env, std::move(plan), std::move(options), ends.outlet);
+  auto call = std::make_shared<SweepCall>(env, std::move(plan), std::move(options), outlet);
   call->Schedule();
+}
+
+}  // namespace
+
+grpc::ServerWriteReactor<v1::SweepResponse>* StartRunSweep(grpc::CallbackServerContext* /*context*/,
+                                                           const v1::SweepRequest& request,
+                                                           const ServiceEnvironment& env) {
+  auto record = std::make_shared<CallRecord>("RunSweep", 0);
+  Outlet::Endpoints ends = Outlet::Create(env.stream_queue_messages, env.writer,
+                                          [record](const grpc::Status& s) { record->Done(s); });
+  grpc::Status s =
+      Guard("RunSweep", [&] { BeginRunSweep(request, env, ends.outlet, record.get()); });
+  if (!s.ok()) ends.outlet->Close(std::move(s));
   return ends.reactor;
 }
 

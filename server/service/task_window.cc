@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <utility>
 
+#include "service/call_guard.h"
+
 namespace swingplate::service {
 
 std::shared_ptr<TaskWindow> TaskWindow::Create(WorkerPool* pool, std::vector<uint64_t> items,
@@ -37,10 +39,17 @@ void TaskWindow::Pump() {
       --in_flight_;
       break;
     }
-    if (!pool_->Submit([self, item] {
-          self->run_(item);
-          self->Finished();
-        })) {
+    // Finished() runs whatever the item does: a run that throws (its owner
+    // should have guarded it) stops the window instead of hanging it. A
+    // Submit that throws (no memory for the task) counts as refused.
+    bool submitted = false;
+    (void)Guard("task window", [&] {
+      submitted = pool_->Submit([self, item] {
+        if (!Guard("task window item", [&] { self->run_(item); }).ok()) self->Stop();
+        self->Finished();
+      });
+    });
+    if (!submitted) {
       std::lock_guard<std::mutex> lock(mu_);
       --in_flight_;
       stopped_ = true;

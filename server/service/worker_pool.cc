@@ -2,6 +2,7 @@
 
 #include <utility>
 
+#include "service/call_guard.h"
 #include "service/cpu_budget.h"
 
 namespace swingplate::service {
@@ -55,7 +56,10 @@ void WorkerPool::Run() {
       queue_.pop_front();
       ++running_;
     }
-    task();
+    // The last line of defence: a task's own code converts its failures into
+    // its call's status (call_guard.h); an exception that still gets here is
+    // logged by Guard instead of ending the process.
+    (void)Guard("worker task", task);
     std::lock_guard<std::mutex> lock(mu_);
     --running_;
   }

@@ -18,7 +18,8 @@ foreach(test
     connection_age_test
     job_database_test
     job_limits_test
-    health_reflection_test)
+    health_reflection_test
+    call_guard_test)
   add_executable(service_${test} ${test}.cc)
   target_link_libraries(service_${test} PRIVATE swingplate_service_test_support GTest::gtest_main)
   target_compile_options(service_${test} PRIVATE ${SWINGPLATE_WARNINGS})

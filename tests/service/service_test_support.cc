@@ -161,11 +161,15 @@ int ChildServer::Wait() {
   return -1;
 }
 
-uint64_t ChildServer::ResidentBytes() const {
+uint64_t ChildServer::ResidentBytes() const { return StatusBytes("VmRSS:"); }
+
+uint64_t ChildServer::VirtualBytes() const { return StatusBytes("VmSize:"); }
+
+uint64_t ChildServer::StatusBytes(const std::string& field) const {
   std::ifstream in("/proc/" + std::to_string(pid_) + "/status");
   std::string key;
   while (in >> key) {
-    if (key == "VmRSS:") {
+    if (key == field) {
       uint64_t kb = 0;
       in >> kb;
       return kb * 1024;

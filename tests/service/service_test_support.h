@@ -77,8 +77,11 @@ class ChildServer {
   int Wait();
   // Resident set size [bytes] from /proc.
   uint64_t ResidentBytes() const;
+  // Address space [bytes] from /proc (what RLIMIT_AS limits).
+  uint64_t VirtualBytes() const;
 
  private:
+  uint64_t StatusBytes(const std::string& field) const;  // a "kB" line of /proc/<pid>/status
   pid_t pid_ = -1;
   int port_ = 0;
 };

@@ -1,4 +1,4 @@
 # Status and Result<T>: the project's error values (no dependencies).
-add_library(swingplate_status STATIC status.cc)
+add_library(swingplate_status STATIC status.cc problem_list.cc)
 target_include_directories(swingplate_status PUBLIC ${PROJECT_SOURCE_DIR}/common)
 target_compile_options(swingplate_status PRIVATE ${SWINGPLATE_WARNINGS})

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 namespace swingplate {
 
@@ -10,6 +11,25 @@ Status Status::FromCode(StatusCode code, std::string msg) {
     return Internal("Status::FromCode(kOk, \"" + msg + "\"): an error code was expected");
   }
   return Status(code, std::move(msg));
+}
+
+Status Status::InvalidArguments(std::vector<FieldProblem> problems) {
+  if (problems.empty()) return Internal("Status::InvalidArguments with no problem");
+  std::string message = problems.front().field + ": " + problems.front().rule;
+  if (problems.size() > 1) message += " (and " + std::to_string(problems.size() - 1) + " more)";
+  Status s(StatusCode::kInvalidArgument, std::move(message));
+  s.problems_ = std::move(problems);
+  return s;
+}
+
+const std::string& Status::field() const {
+  static const std::string kNone;
+  return problems_.empty() ? kNone : problems_.front().field;
+}
+
+const std::string& Status::rule() const {
+  static const std::string kNone;
+  return problems_.empty() ? kNone : problems_.front().rule;
 }
 
 std::string Status::ToString() const {

@@ -23,8 +23,15 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace swingplate {
+
+// One problem of an input: the field it is in and the rule it broke.
+struct FieldProblem {
+  std::string field;  // e.g. "model.link2.length_m"
+  std::string rule;   // e.g. "must be > 0"
+};
 
 // The canonical codes (absl::StatusCode, grpc::StatusCode).
 enum class StatusCode : int {
@@ -56,10 +63,13 @@ class [[nodiscard]] Status {
   // it must satisfy ("must be > 0"); the message combines both.
   static Status InvalidArgument(std::string field, std::string rule) {
     Status s(StatusCode::kInvalidArgument, field + ": " + rule);
-    s.field_ = std::move(field);
-    s.rule_ = std::move(rule);
+    s.problems_.push_back({std::move(field), std::move(rule)});
     return s;
   }
+  // Several problems of one input at once (collect them with ProblemList,
+  // status/problem_list.h). The first is field()/rule(); the message is the
+  // first's "field: rule" and "(and N more)". An empty list gives Internal.
+  static Status InvalidArguments(std::vector<FieldProblem> problems);
   static Status FailedPrecondition(std::string msg) {
     return Status(StatusCode::kFailedPrecondition, std::move(msg));
   }
@@ -90,9 +100,12 @@ class [[nodiscard]] Status {
   bool ok() const { return code_ == StatusCode::kOk; }
   StatusCode code() const { return code_; }
   const std::string& message() const { return message_; }
-  // Only set by InvalidArgument(field, rule): the field and the violated rule.
-  const std::string& field() const { return field_; }
-  const std::string& rule() const { return rule_; }
+  // Only set by InvalidArgument(s): the (first) field and the violated rule.
+  const std::string& field() const;
+  const std::string& rule() const;
+  // Every (field, rule) of an InvalidArgument(s) status, in order; empty for
+  // other statuses and for an InvalidArgument made by FromCode.
+  const std::vector<FieldProblem>& problems() const { return problems_; }
 
   std::string ToString() const;
 
@@ -101,8 +114,7 @@ class [[nodiscard]] Status {
 
   StatusCode code_ = StatusCode::kOk;
   std::string message_;
-  std::string field_;
-  std::string rule_;
+  std::vector<FieldProblem> problems_;
 };
 
 namespace status_internal {

@@ -2,33 +2,34 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "convert/field_reflection.h"
 #include "convert/parameter_specs.h"
+#include "status/problem_list.h"
 
 namespace swingplate::convert {
 namespace {
 
 using google::protobuf::FieldDescriptor;
 
-Status CheckExclusiveDamping(const google::protobuf::Message& m, const std::string& prefix) {
+void CheckExclusiveDamping(const google::protobuf::Message& m, const std::string& prefix,
+                           ProblemList* problems) {
   const auto& type = *m.GetDescriptor();
   const auto& r = *m.GetReflection();
   const FieldDescriptor* viscosity = type.FindFieldByName("viscosity_n_s_per_m");
   const FieldDescriptor* damping = type.FindFieldByName("damping_factor");
   if (r.HasField(m, viscosity) && r.HasField(m, damping)) {
-    return Status::InvalidArgument(
-        prefix + "damping_factor",
-        "must not be set together with " + prefix +
-            "viscosity_n_s_per_m (give the viscosity beta or the damping factor D)");
+    problems->Add(prefix + "damping_factor",
+                  "must not be set together with " + prefix +
+                      "viscosity_n_s_per_m (give the viscosity beta or the damping factor D)");
   }
-  return Status::Ok();
 }
 
 template <typename IsValid>
-Status CheckEnum(int value, IsValid is_valid, const char* field) {
-  if (is_valid(value)) return Status::Ok();
-  return Status::InvalidArgument(field, "unknown enum value " + std::to_string(value));
+void CheckEnum(int value, IsValid is_valid, const char* field, ProblemList* problems) {
+  if (!is_valid(value)) problems->Add(field, "unknown enum value " + std::to_string(value));
 }
 
 bool IsSet(const v1::Scenario& m, const std::string& path) {
@@ -69,45 +70,51 @@ std::string SourceField(const v1::Scenario& m, const std::string& field) {
 
 }  // namespace
 
-Status CheckMessageRules(const v1::Scenario& message) {
-  Status s =
-      ForEachSetNumber(message, [](const std::string& path, const FieldDescriptor&, double value) {
-        if (!std::isfinite(value)) return Status::InvalidArgument(path, "must be a finite number");
+void CheckMessageRules(const v1::Scenario& message, ProblemList* problems_out) {
+  ProblemList& problems = *problems_out;
+  Status internal = ForEachSetNumber(
+      message, [&problems](const std::string& path, const FieldDescriptor&, double value) {
         const ParameterSpec* spec = FindParameterSpec(path);
         // A numeric field missing from the table is a programming error (a test
         // checks the table covers the proto), not the user's.
         if (spec == nullptr) return Status::Internal("no ParameterSpec for scenario field " + path);
-        return CheckRange(*spec, value);
+        problems.Add(CheckRange(*spec, value));
+        return Status::Ok();
       });
-  if (!s.ok()) return s;
+  problems.Add(internal);
 
   const v1::Model& model = message.model();
-  if (!(s = CheckExclusiveDamping(model, "model.")).ok()) return s;
+  CheckExclusiveDamping(model, "model.", &problems);
   const v1::Link* links[3] = {&model.link1(), &model.link2(), &model.link3()};
-  for (int k = 0; k < 3; ++k) {
-    if (!(s = CheckExclusiveDamping(*links[k], "model.link" + std::to_string(k + 1) + ".")).ok())
-      return s;
-  }
+  for (int k = 0; k < 3; ++k)
+    CheckExclusiveDamping(*links[k], "model.link" + std::to_string(k + 1) + ".", &problems);
 
   const v1::SolverOptions& solver = message.solver();
-  if (!(s = CheckEnum(solver.friction_method(), v1::FrictionMethod_IsValid,
-                      "solver.friction_method"))
-           .ok())
-    return s;
-  if (!(s = CheckEnum(solver.integrator(), v1::Integrator_IsValid, "solver.integrator")).ok())
-    return s;
-  if (!(s = CheckEnum(solver.formulation(), v1::Formulation_IsValid, "solver.formulation")).ok())
-    return s;
-  return CheckEnum(message.stop().kind(), v1::StopKind_IsValid, "stop.kind");
+  CheckEnum(solver.friction_method(), v1::FrictionMethod_IsValid, "solver.friction_method",
+            &problems);
+  CheckEnum(solver.integrator(), v1::Integrator_IsValid, "solver.integrator", &problems);
+  CheckEnum(solver.formulation(), v1::Formulation_IsValid, "solver.formulation", &problems);
+  const v1::StopCondition& stop = message.stop();
+  CheckEnum(stop.kind(), v1::StopKind_IsValid, "stop.kind", &problems);
+  // The end time has no meaningful default: a run "until t" needs the t.
+  if (stop.kind() == v1::STOP_FINAL_TIME && !stop.has_final_time_s())
+    problems.Add("stop.final_time_s", "is required with stop.kind STOP_FINAL_TIME");
 }
 
 Status AttributeSolverError(const v1::Scenario& message, const Status& solver_error) {
-  if (solver_error.code() != StatusCode::kInvalidArgument || solver_error.field().empty())
+  if (solver_error.code() != StatusCode::kInvalidArgument || solver_error.problems().empty())
     return solver_error;
-  const std::string source = SourceField(message, solver_error.field());
-  if (source == solver_error.field()) return solver_error;
-  return Status::InvalidArgument(
-      source, solver_error.rule() + " (checked on the resolved " + solver_error.field() + ")");
+  // Re-addressed one by one, keeping the list as it is (already capped).
+  std::vector<FieldProblem> problems;
+  for (const FieldProblem& p : solver_error.problems()) {
+    const std::string source = p.field.empty() ? p.field : SourceField(message, p.field);
+    if (source == p.field) {
+      problems.push_back(p);
+    } else {
+      problems.push_back({source, p.rule + " (checked on the resolved " + p.field + ")"});
+    }
+  }
+  return Status::InvalidArguments(std::move(problems));
 }
 
 }  // namespace swingplate::convert

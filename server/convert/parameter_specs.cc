@@ -9,6 +9,12 @@ namespace swingplate::convert {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// The largest magnitude a positive physical quantity may have (SI units): far
+// beyond any mechanism, and small enough that the model's products of two or
+// three quantities (sqrt(3 c m4), m g l, ...) stay finite, so that a value
+// like plate.mass_kg = 1e300 is refused at its own field instead of surfacing
+// as an infinite viscosity.
+constexpr double kMaxMagnitude = 1e15;
 
 // Range shorthands: the rules of ValidateScenario (server/solver) on one field.
 struct Range {
@@ -16,8 +22,12 @@ struct Range {
   bool min_exclusive, max_exclusive;
 };
 constexpr Range kAny{-kInf, kInf, false, false};
-constexpr Range kPositive{0.0, kInf, true, false};
-constexpr Range kNonNegative{0.0, kInf, false, false};
+constexpr Range kPositive{0.0, kMaxMagnitude, true, false};
+constexpr Range kNonNegative{0.0, kMaxMagnitude, false, false};
+// Bounded above by a solver rule relative to another field instead (L1(0)
+// within 10 % of l1, d_k <= l_k).
+constexpr Range kPositiveRelative{0.0, kInf, true, false};
+constexpr Range kNonNegativeRelative{0.0, kInf, false, false};
 constexpr Range kBelowRightAngle{-90.0, 90.0, true, true};  // |angle| < 90 deg
 constexpr Range kStep{0.0, 0.1, true, false};               // (0, 0.1] s
 
@@ -73,7 +83,7 @@ std::vector<ParameterSpec> BuildSpecs() {
     add(p + "length_m", "m", kPositive,
         "l" + n + ": natural length of link " + n +
             (k == 2 ? " before delta_l_m (l2 + Dl must stay > 0)" : ""));
-    add(p + "com_distance_m", "m", kNonNegative,
+    add(p + "com_distance_m", "m", kNonNegativeRelative,
         "d" + n + ": ground hinge to the mass centre of link " + n + "; must be <= l" + n);
     add(p + "stiffness_n_per_m", "N/m", kPositive,
         "c" + n + ": stiffness of member " + n + " (overrides model.stiffness_n_per_m)");
@@ -111,7 +121,7 @@ std::vector<ParameterSpec> BuildSpecs() {
   add("initial.equilibrium.phi7_dot_rad_s", "rad/s", kAny,
       "phi7dot(0) at the equilibrium position");
   add("initial.explicit_state.phi1_deg", "deg", kBelowRightAngle, "explicit phi1(0); |phi1| < 90");
-  add("initial.explicit_state.l1_m", "m", kPositive,
+  add("initial.explicit_state.l1_m", "m", kPositiveRelative,
       "explicit L1(0) = l1 + s1 (default l1); must be within 10 % of l1");
   add("initial.explicit_state.phi7_deg", "deg", kBelowRightAngle, "explicit phi7(0); |phi7| < 90");
   add("initial.explicit_state.phi1_dot_rad_s", "rad/s", kAny, "explicit phi1dot(0)");
@@ -133,7 +143,7 @@ std::vector<ParameterSpec> BuildSpecs() {
               "the run ends with RUN_STATUS_STEP_LIMIT");
 
   add_integer("stop.semicycles", 1, 1000, "STOP_SEMICYCLES: number of reversals of phi1dot");
-  add("stop.final_time_s", "s", kPositive, "STOP_FINAL_TIME: end time");
+  add("stop.final_time_s", "s", kPositive, "STOP_FINAL_TIME: end time (required with that kind)");
   add("stop.max_time_s", "s", kPositive,
       "safety limit for the semicycle stop kinds (status TIME_LIMIT)");
   return t;
@@ -145,7 +155,17 @@ std::string FormatNumber(double v) {
   return buf;
 }
 
-std::string RuleText(const ParameterSpec& s) {
+// The rule a value broke. A range whose maximum is only the magnitude limit
+// names the side the value is on ("must be > 0", "must be <= 1e+15"): the
+// limit is a guard, not the quantity's rule.
+std::string RuleText(const ParameterSpec& s, double value) {
+  if (!s.integer && s.max == kMaxMagnitude) {
+    if (value > s.max)
+      return "must be <= " + FormatNumber(s.max) + " (the largest magnitude accepted)";
+    ParameterSpec lower = s;
+    lower.max = kInf;
+    return RuleText(lower, value);
+  }
   const bool has_min = std::isfinite(s.min), has_max = std::isfinite(s.max);
   if (s.integer) return "must be an integer in " + FormatNumber(s.min) + ".." + FormatNumber(s.max);
   if (has_min && has_max && s.min == -s.max && s.min_exclusive && s.max_exclusive)
@@ -184,7 +204,7 @@ Status CheckRange(const ParameterSpec& spec, double value) {
   if (ok && spec.integer) ok = std::floor(value) == value;
   if (ok) return Status::Ok();
   if (!std::isfinite(value)) return Status::InvalidArgument(spec.path, "must be a finite number");
-  return Status::InvalidArgument(spec.path, RuleText(spec));
+  return Status::InvalidArgument(spec.path, RuleText(spec, value));
 }
 
 }  // namespace swingplate::convert

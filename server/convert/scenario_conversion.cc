@@ -7,6 +7,7 @@
 
 #include "convert/angles.h"
 #include "convert/message_rules.h"
+#include "status/problem_list.h"
 
 namespace swingplate::convert {
 namespace {
@@ -172,9 +173,13 @@ StopCondition ResolveStop(const v1::StopCondition& in) {
 }  // namespace
 
 Result<Scenario> ResolveScenario(const v1::Scenario& message) {
+  // Steps 1 and 8a: every problem the message itself shows, all reported;
+  // the resolved values are checked only for a message without any.
+  ProblemList problems;
   Result<Preset> preset = ParsePreset(message.preset());
-  if (!preset.ok()) return Status::InvalidArgument("preset", preset.status().rule());
-  if (Status s = CheckMessageRules(message); !s.ok()) return s;
+  if (!preset.ok()) problems.Add("preset", preset.status().rule());
+  CheckMessageRules(message, &problems);
+  if (!problems.empty()) return problems.ToStatus();
 
   Scenario scenario;
   scenario.parameters = ResolveParameters(message.model(), *preset);

@@ -41,8 +41,8 @@ void Violations::Add(std::string field, std::string description) {
 
 void Violations::Add(const Status& status, std::string_view prefix) {
   if (status.ok()) return;
-  if (status.code() == StatusCode::kInvalidArgument && !status.field().empty()) {
-    Add(JoinFieldPath(prefix, status.field()), status.rule());
+  if (status.code() == StatusCode::kInvalidArgument && !status.problems().empty()) {
+    for (const FieldProblem& p : status.problems()) Add(JoinFieldPath(prefix, p.field), p.rule);
   } else {
     Add(std::string(prefix), status.message());
   }

@@ -29,8 +29,9 @@ class Violations {
  public:
   void Add(std::string field, std::string description);
   // Adds an InvalidArgument solver/convert Status, prefixing its field path
-  // with `prefix` ("scenario" -> "scenario.model.stiffness_n_per_m"). A status
-  // without a field (or of another code) is recorded under `prefix` itself.
+  // with `prefix` ("scenario" -> "scenario.model.stiffness_n_per_m"), one
+  // violation per problem of a multi-problem status (status/problem_list.h).
+  // A status without a field (or of another code) is recorded under `prefix`.
   void Add(const Status& status, std::string_view prefix);
   bool empty() const { return list_.empty(); }
   size_t size() const { return list_.size(); }

@@ -15,6 +15,6 @@ add_library(swingplate_solver STATIC
   work_bound.cc
 )
 target_include_directories(swingplate_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(swingplate_solver PUBLIC Eigen3::Eigen swingplate_status)
+target_link_libraries(swingplate_solver PUBLIC Eigen3::Eigen swingplate_status PRIVATE swingplate_text)
 # errno is never read: let sqrt/sin/cos compile without their errno paths.
 target_compile_options(swingplate_solver PRIVATE ${SWINGPLATE_WARNINGS} -fno-math-errno)

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <string>
 
+#include "text/excerpt.h"
+
 namespace swingplate {
 
 double Parameters::EquivalentInertia() const {
@@ -14,9 +16,9 @@ double Parameters::EquivalentInertia() const {
 Result<Preset> ParsePreset(std::string_view name) {
   if (name.empty() || name == "as_printed") return Preset::kAsPrinted;
   if (name == "paper_reproduction") return Preset::kPaperReproduction;
-  return Status::InvalidArgument("preset",
-                                 "unknown preset \"" + std::string(name) +
-                                     "\"; expected \"as_printed\" or \"paper_reproduction\"");
+  return Status::InvalidArgument(
+      "preset",
+      "unknown preset " + Excerpt(name) + "; expected \"as_printed\" or \"paper_reproduction\"");
 }
 
 std::string_view PresetName(Preset preset) {
@@ -52,71 +54,58 @@ void ApplyDesignVariant(Parameters* p, double delta_l, double delta_b) {
 
 namespace {
 
-bool Finite(double v) { return std::isfinite(v); }
-
-// Checks v is finite and satisfies `ok`; the rule text is used in the error.
-Status Check(double v, bool ok, const std::string& field, const char* rule) {
-  if (!Finite(v)) return Status::InvalidArgument(field, "must be a finite number");
-  if (!ok) return Status::InvalidArgument(field, rule);
-  return Status::Ok();
+// Adds a problem unless v is finite and satisfies `ok`.
+void Check(double v, bool ok, const std::string& field, const char* rule, ProblemList* problems) {
+  if (!std::isfinite(v)) {
+    problems->Add(field, "must be a finite number");
+  } else if (!ok) {
+    problems->Add(field, rule);
+  }
 }
 
 }  // namespace
 
-Status ValidateParameters(const Parameters& p) {
+void ValidateParameters(const Parameters& p, ProblemList* problems) {
   for (int k = 0; k < 3; ++k) {
     const LinkParameters& l = p.links[static_cast<size_t>(k)];
     const std::string prefix = "model.link" + std::to_string(k + 1) + ".";
-    Status s;
-    if (!(s = Check(l.mass, l.mass > 0, prefix + "mass_kg", "must be > 0")).ok()) return s;
-    if (!(s = Check(l.inertia, l.inertia >= 0, prefix + "inertia_kg_m2", "must be >= 0")).ok())
-      return s;
-    if (!(s = Check(l.length, l.length > 0, prefix + "length_m", "must be > 0")).ok()) return s;
-    if (!(s = Check(l.com_distance, l.com_distance >= 0 && l.com_distance <= l.length,
-                    prefix + "com_distance_m", "must lie on the link: 0 <= d <= length"))
-             .ok())
-      return s;
-    if (!(s = Check(l.stiffness, l.stiffness > 0, prefix + "stiffness_n_per_m", "must be > 0"))
-             .ok())
-      return s;
-    if (!(s = Check(l.viscosity, l.viscosity >= 0, prefix + "viscosity_n_s_per_m", "must be >= 0"))
-             .ok())
-      return s;
+    Check(l.mass, l.mass > 0, prefix + "mass_kg", "must be > 0", problems);
+    Check(l.inertia, l.inertia >= 0, prefix + "inertia_kg_m2", "must be >= 0", problems);
+    Check(l.length, l.length > 0, prefix + "length_m", "must be > 0", problems);
+    Check(l.com_distance, l.com_distance >= 0 && l.com_distance <= l.length,
+          prefix + "com_distance_m", "must lie on the link: 0 <= d <= length", problems);
+    Check(l.stiffness, l.stiffness > 0, prefix + "stiffness_n_per_m", "must be > 0", problems);
+    Check(l.viscosity, l.viscosity >= 0, prefix + "viscosity_n_s_per_m", "must be >= 0", problems);
   }
-  Status s;
-  if (!(s = Check(p.plate_mass, p.plate_mass > 0, "model.plate.mass_kg", "must be > 0")).ok())
-    return s;
-  if (!(s = Check(p.plate_inertia, p.plate_inertia > 0, "model.plate.inertia_kg_m2", "must be > 0"))
-           .ok())
-    return s;
-  if (!(s = Check(p.b1 + p.b2, p.b1 + p.b2 > 0, "model.plate.b2_m",
-                  "b1 + b2 (after delta_b_m) must be > 0"))
-           .ok())
-    return s;
-  if (!(s = Check(p.b1, p.b1 > 0, "model.plate.b1_m",
-                  "b1 (after delta_b_m: b1 - Db) must be > 0, the hinges O1, O3, O5 in order"))
-           .ok())
-    return s;
-  if (!(s = Check(p.b2, p.b2 > 0, "model.plate.b2_m",
-                  "b2 (after delta_b_m: b2 + Db) must be > 0, the hinges O1, O3, O5 in order"))
-           .ok())
-    return s;
-  if (!(s = Check(p.b3, true, "model.plate.b3_m", "")).ok()) return s;
-  if (!(s = Check(p.b4, true, "model.plate.b4_m", "")).ok()) return s;
-  if (!(s = Check(p.gravity, p.gravity > 0, "model.gravity_m_s2", "must be > 0")).ok()) return s;
+  Check(p.plate_mass, p.plate_mass > 0, "model.plate.mass_kg", "must be > 0", problems);
+  Check(p.plate_inertia, p.plate_inertia > 0, "model.plate.inertia_kg_m2", "must be > 0", problems);
+  // One message for the plate's hinge spacing: the three rules share a cause.
+  if (!(std::isfinite(p.b1 + p.b2) && p.b1 + p.b2 > 0)) {
+    Check(p.b1 + p.b2, false, "model.plate.b2_m", "b1 + b2 (after delta_b_m) must be > 0",
+          problems);
+  } else {
+    Check(p.b1, p.b1 > 0, "model.plate.b1_m",
+          "b1 (after delta_b_m: b1 - Db) must be > 0, the hinges O1, O3, O5 in order", problems);
+    Check(p.b2, p.b2 > 0, "model.plate.b2_m",
+          "b2 (after delta_b_m: b2 + Db) must be > 0, the hinges O1, O3, O5 in order", problems);
+  }
+  Check(p.b3, true, "model.plate.b3_m", "", problems);
+  Check(p.b4, true, "model.plate.b4_m", "", problems);
+  Check(p.gravity, p.gravity > 0, "model.gravity_m_s2", "must be > 0", problems);
   for (int j = 0; j < 6; ++j) {
     const HingeParameters& h = p.hinges[static_cast<size_t>(j)];
     const std::string prefix = "model.hinge" + std::to_string(j + 1) + ".";
-    if (!(s = Check(h.friction_radius, h.friction_radius >= 0, prefix + "friction_radius_m",
-                    "must be >= 0"))
-             .ok())
-      return s;
-    if (!(s = Check(h.friction_torque, h.friction_torque >= 0, prefix + "friction_torque_nm",
-                    "must be >= 0 (M_j0 is a magnitude, eq 11)"))
-             .ok())
-      return s;
+    Check(h.friction_radius, h.friction_radius >= 0, prefix + "friction_radius_m", "must be >= 0",
+          problems);
+    Check(h.friction_torque, h.friction_torque >= 0, prefix + "friction_torque_nm",
+          "must be >= 0 (M_j0 is a magnitude, eq 11)", problems);
   }
-  return Status::Ok();
+}
+
+Status ValidateParameters(const Parameters& p) {
+  ProblemList problems;
+  ValidateParameters(p, &problems);
+  return problems.ToStatus();
 }
 
 }  // namespace swingplate

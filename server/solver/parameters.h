@@ -19,6 +19,7 @@
 #include <string>
 #include <string_view>
 
+#include "status/problem_list.h"
 #include "status/status.h"
 
 namespace swingplate {
@@ -75,7 +76,10 @@ void ApplyDesignVariant(Parameters* p, double delta_l, double delta_b);
 
 // Rejects non-finite, non-positive and geometrically impossible values. The
 // field names are the scenario API's paths (proto/swingplate/v1/scenario.proto)
-// so that an error points at what the user typed.
+// so that an error points at what the user typed. Every problem is reported
+// (InvalidArguments, one per field; see status/problem_list.h).
 Status ValidateParameters(const Parameters& p);
+// The same checks, adding each problem to `problems`.
+void ValidateParameters(const Parameters& p, ProblemList* problems);
 
 }  // namespace swingplate

@@ -93,7 +93,9 @@ struct Scenario {
   StopCondition stop;
 };
 
-// Validates parameters, initial condition, options and stop condition.
+// Validates parameters, initial condition, options and stop condition,
+// reporting every problem (InvalidArguments, one per field, capped as
+// status/problem_list.h states).
 Status ValidateScenario(const Scenario& s);
 
 }  // namespace swingplate

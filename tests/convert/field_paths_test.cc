@@ -158,7 +158,7 @@ TEST(GetScenarioNumber, SettingTheReportedValueChangesNothing) {
       R"({"model": {"viscosity_n_s_per_m": 9e4, "friction_radius_m": 0.05,
           "link2": {"stiffness_n_per_m": 1e8, "damping_factor": 0.3}, "hinge3": {"friction_torque_nm": 50}},
           "initial": {"equilibrium": {"phi1_deg": 20, "start_short_by_delta_l": true}}})",
-      R"({"initial": {"explicit_state": {"phi1_dot_rad_s": 0.1}}, "stop": {"kind": "STOP_FINAL_TIME"}})",
+      R"({"initial": {"explicit_state": {"phi1_dot_rad_s": 0.1}}, "stop": {"kind": "STOP_FINAL_TIME", "final_time_s": 1}})",
   };
   const v1::ModelInfo info = BuildModelInfo();
   for (const char* json : bases) {

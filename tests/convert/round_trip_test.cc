@@ -102,7 +102,8 @@ class RandomScenarios {
     v1::StopCondition& st = *m.mutable_stop();
     st.set_kind(static_cast<v1::StopKind>(Integer(0, 3)));
     if (Coin()) st.set_semicycles(static_cast<uint32_t>(Integer(1, 1000)));
-    if (Coin()) st.set_final_time_s(Uniform(0.01, 10));
+    // STOP_FINAL_TIME requires its final time.
+    if (Coin() || st.kind() == v1::STOP_FINAL_TIME) st.set_final_time_s(Uniform(0.01, 10));
     if (Coin()) st.set_max_time_s(Uniform(1, 100));
     if (Coin()) m.set_label("random " + std::to_string(Integer(0, 1000)));
     return m;

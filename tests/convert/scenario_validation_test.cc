@@ -6,9 +6,11 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "convert/scenario_conversion.h"
 #include "scenario_test_support.h"
+#include "status/problem_list.h"
 
 namespace swingplate::convert {
 namespace {
@@ -112,6 +114,14 @@ const InvalidCase kInvalidCases[] = {
      R"({"preset": "paper_reproduction", "model": {"delta_l_m": 0.2}})", "model.delta_l_m"},
     {"ZeroFinalTime", R"({"stop": {"kind": "STOP_FINAL_TIME", "final_time_s": 0}})",
      "stop.final_time_s"},
+    // A run "until t" without the t (it used to run 1 s silently).
+    {"FinalTimeKindWithoutFinalTime", R"({"stop": {"kind": "STOP_FINAL_TIME"}})",
+     "stop.final_time_s"},
+    // Absurd magnitudes are refused at the field typed, not as the infinite
+    // viscosity D = 0.1 would give with them.
+    {"HugePlateMass", R"({"model": {"plate": {"mass_kg": 1e300}}})", "model.plate.mass_kg"},
+    {"HugeStiffness", R"({"model": {"stiffness_n_per_m": 1e300}})", "model.stiffness_n_per_m"},
+    {"UnknownStopKind", R"({"stop": {"kind": 9}})", "stop.kind"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Cases, InvalidScenarioTest, ::testing::ValuesIn(kInvalidCases),
@@ -142,6 +152,66 @@ TEST(InvalidScenario, NanSetProgrammaticallyIsRejected) {
   m.mutable_initial()->mutable_explicit_state()->set_phi7_dot_rad_s(
       std::numeric_limits<double>::infinity());
   EXPECT_EQ(RejectedField(m), "initial.explicit_state.phi7_dot_rad_s");
+}
+
+// Field paths of every problem of a rejected scenario, in order.
+std::vector<std::string> ProblemFields(const Status& status) {
+  std::vector<std::string> fields;
+  for (const FieldProblem& p : status.problems()) fields.push_back(p.field);
+  return fields;
+}
+
+TEST(InvalidScenario, EveryProblemIsReported) {
+  Result<Scenario> s = ResolveScenario(Message(R"({"preset": "printed",
+      "model": {"plate": {"mass_kg": -1}, "link2": {"stiffness_n_per_m": 0}},
+      "solver": {"step_s": 0.5}})"));
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(ProblemFields(s.status()),
+            (std::vector<std::string>{"preset", "model.plate.mass_kg",
+                                      "model.link2.stiffness_n_per_m", "solver.step_s"}));
+  EXPECT_NE(s.status().message().find("(and 3 more)"), std::string::npos) << s.status().message();
+}
+
+TEST(InvalidScenario, EveryProblemOfTheResolvedValuesIsReported) {
+  // Each passes its own range; the solver's cross-field rules fail for all three.
+  Result<Scenario> s = ResolveScenario(Message(R"({"model": {"delta_b_m": 1,
+      "link1": {"com_distance_m": 2}, "link3": {"com_distance_m": 3}}})"));
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(ProblemFields(s.status()),
+            (std::vector<std::string>{"model.link1.com_distance_m", "model.link3.com_distance_m",
+                                      "model.delta_b_m"}));
+}
+
+TEST(InvalidScenario, ProblemsAreCapped) {
+  // 3 links x 6 fields + 6 hinges x 2 fields = 30 bad values.
+  std::string json = R"({"model": {)";
+  for (int k = 1; k <= 3; ++k) {
+    json +=
+        "\"link" + std::to_string(k) + R"(": {"mass_kg": -1, "inertia_kg_m2": -1, )" +
+        R"("length_m": -1, "com_distance_m": -1, "stiffness_n_per_m": -1, "damping_factor": -1}, )";
+  }
+  for (int j = 1; j <= 6; ++j) {
+    json += "\"hinge" + std::to_string(j) +
+            R"(": {"friction_radius_m": -1, "friction_torque_nm": -1})" + (j < 6 ? ", " : "");
+  }
+  json += "}}";
+  Result<Scenario> s = ResolveScenario(Message(json));
+  ASSERT_FALSE(s.ok());
+  const auto& problems = s.status().problems();
+  ASSERT_EQ(problems.size(), ProblemList::kMaxProblems + 1);
+  EXPECT_EQ(problems.back().field, "");
+  EXPECT_NE(problems.back().rule.find("10 more problems not listed"), std::string::npos)
+      << problems.back().rule;
+}
+
+TEST(InvalidScenario, AnUnknownPresetIsQuotedBounded) {
+  v1::Scenario m;
+  m.set_preset(std::string(100000, 'p'));
+  Result<Scenario> s = ResolveScenario(m);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.status().field(), "preset");
+  EXPECT_LT(s.status().message().size(), 300u) << s.status().message();
+  EXPECT_NE(s.status().message().find("(100000 bytes)"), std::string::npos);
 }
 
 TEST(ValidScenario, OverridesAcrossLevelsAreNotConflicts) {

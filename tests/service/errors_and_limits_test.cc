@@ -61,6 +61,24 @@ TEST_F(ErrorsTest, InvalidScenarioFieldIsNamedWithTheRequestPrefix) {
   ExpectBadRequest(Evaluate(evaluate), "scenarios[1].solver.step_s");
 }
 
+// One FieldViolation per problem (service.proto), through the real server.
+TEST_F(ErrorsTest, EveryProblemOfAScenarioIsAViolation) {
+  v1::SimulateRequest request;
+  *request.mutable_scenario() = ScenarioMessage(0.05);
+  v1::Scenario& scenario = *request.mutable_scenario();
+  scenario.mutable_model()->mutable_plate()->set_mass_kg(1e300);
+  scenario.mutable_model()->mutable_link2()->set_stiffness_n_per_m(0);
+  scenario.mutable_solver()->set_step_s(0.5);
+  const StreamRecord stream = ReadSimulate(server_->sim(), request);
+  ExpectBadRequest(stream.status, "scenario.model.plate.mass_kg");
+  EXPECT_EQ(ViolationFields(stream.status),
+            (std::vector<std::string>{"scenario.model.plate.mass_kg",
+                                      "scenario.model.link2.stiffness_n_per_m",
+                                      "scenario.solver.step_s"}));
+  EXPECT_NE(stream.status.error_message().find("(and 2 more)"), std::string::npos)
+      << stream.status.error_message();
+}
+
 TEST_F(ErrorsTest, InvalidHistoryOptions) {
   v1::SimulateRequest request;
   *request.mutable_scenario() = ScenarioMessage(0.05);

@@ -360,6 +360,15 @@ void ExpectBadRequest(const grpc::Status& status, const std::string& field) {
   EXPECT_FALSE(bad.field_violations(0).description().empty());
 }
 
+std::vector<std::string> ViolationFields(const grpc::Status& status) {
+  std::vector<std::string> fields;
+  google::rpc::BadRequest bad;
+  const google::rpc::Status details = Details(status);
+  if (details.details_size() != 1 || !details.details(0).UnpackTo(&bad)) return fields;
+  for (const auto& v : bad.field_violations()) fields.push_back(v.field());
+  return fields;
+}
+
 void ExpectQuotaFailure(const grpc::Status& status, const std::string& subject) {
   ASSERT_EQ(status.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED) << status.error_message();
   EXPECT_NE(status.error_message().find(subject), std::string::npos) << status.error_message();

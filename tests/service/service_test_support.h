@@ -138,6 +138,8 @@ ReferenceRun RunInLibrary(const v1::Scenario& scenario);
 
 // Checks of the google.rpc details in a status.
 void ExpectBadRequest(const grpc::Status& status, const std::string& field);
+// The field of every FieldViolation of an INVALID_ARGUMENT status, in order.
+std::vector<std::string> ViolationFields(const grpc::Status& status);
 void ExpectQuotaFailure(const grpc::Status& status, const std::string& subject);
 
 // Raw calls without generated stubs: request and response are serialized bytes.

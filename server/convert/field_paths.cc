@@ -5,6 +5,7 @@
 
 #include "convert/field_reflection.h"
 #include "convert/scenario_conversion.h"
+#include "text/excerpt.h"
 
 namespace swingplate::convert {
 namespace {
@@ -154,6 +155,12 @@ Result<std::string> CanonicalScenarioPath(std::string_view path_or_alias,
   Result<FieldChain> chain =
       ResolveNumericPath(*v1::Scenario::descriptor(), path, field_name_for_errors);
   if (!chain.ok()) return chain.status();
+  if (path.rfind("provenance.", 0) == 0) {
+    return Status::InvalidArgument(std::string(field_name_for_errors),
+                                   Excerpt(path) +
+                                       " is informational (what a resolved scenario was asked "
+                                       "for), not a parameter");
+  }
   return path;
 }
 

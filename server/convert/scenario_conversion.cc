@@ -299,4 +299,36 @@ v1::Scenario ToMessage(const Scenario& scenario, std::string_view label) {
   return out;
 }
 
+namespace {
+
+// What `requested` asked for (scenario.proto, Provenance).
+v1::Provenance ProvenanceOf(const v1::Scenario& requested) {
+  if (requested.has_provenance()) return requested.provenance();  // already resolved once
+  v1::Provenance p;
+  const Result<Preset> preset = ParsePreset(requested.preset());
+  p.set_preset(std::string(PresetName(preset.ok() ? *preset : Preset::kAsPrinted)));
+  const v1::Model& m = requested.model();
+  p.set_delta_l_m(m.delta_l_m());
+  p.set_delta_b_m(m.delta_b_m());
+  if (m.has_damping_factor()) p.set_damping_factor(m.damping_factor());
+  if (m.has_viscosity_n_s_per_m()) p.set_viscosity_n_s_per_m(m.viscosity_n_s_per_m());
+  const v1::Equilibrium& e = requested.initial().equilibrium();
+  const bool equilibrium = !requested.initial().has_explicit_state();
+  p.set_start_short_by_delta_l(equilibrium && (e.has_start_short_by_delta_l()
+                                                   ? e.start_short_by_delta_l()
+                                                   : p.preset() == "paper_reproduction"));
+  return p;
+}
+
+}  // namespace
+
+v1::Scenario ResolvedMessage(const v1::Scenario& requested, const Scenario& resolved) {
+  v1::Scenario out = ToMessage(resolved, requested.label());
+  *out.mutable_provenance() = ProvenanceOf(requested);
+  // Every value is explicit (start_short_by_delta_l = false), so naming the
+  // requested preset only tells the defaults' origin; it resolves the same.
+  out.set_preset(out.provenance().preset());
+  return out;
+}
+
 }  // namespace swingplate::convert

@@ -33,9 +33,15 @@ namespace swingplate::convert {
 // Message -> solver scenario (resolved and validated).
 Result<Scenario> ResolveScenario(const v1::Scenario& message);
 
-// Solver scenario -> a message with every field explicit (the "resolved"
-// scenario of a stream header); ResolveScenario of it gives the same Scenario.
+// Solver scenario -> a message with every field explicit; ResolveScenario of
+// it gives the same Scenario.
 v1::Scenario ToMessage(const Scenario& scenario, std::string_view label = {});
+
+// The "resolved" scenario of a request (stream header, --print-resolved):
+// ToMessage of its resolution, with the request's label and its provenance
+// (what was asked for: preset, Dl, Db, D or beta as given; a request that
+// already carries a provenance keeps it).
+v1::Scenario ResolvedMessage(const v1::Scenario& requested, const Scenario& resolved);
 
 v1::Summary ToMessage(const Summary& summary);
 v1::InitialState ToMessage(const InitialState& initial);

@@ -69,12 +69,13 @@ uint64_t SampleCountUpperBound(const Scenario& s) {
 
 class SimulateCall : public std::enable_shared_from_this<SimulateCall> {
  public:
-  SimulateCall(const ServiceEnvironment& env, Scenario scenario, std::string label,
+  SimulateCall(const ServiceEnvironment& env, Scenario scenario, v1::Scenario requested,
                HistoryLayout layout, uint32_t batch_size, uint64_t resume_from, bool include_events,
                std::shared_ptr<Outlet> outlet)
       : env_(env),
         scenario_(std::move(scenario)),
-        label_(std::move(label)),
+        requested_(std::move(requested)),
+        label_(requested_.label()),
         layout_(std::move(layout)),
         batch_size_(batch_size),
         resume_from_(resume_from),
@@ -166,7 +167,7 @@ class SimulateCall : public std::enable_shared_from_this<SimulateCall> {
     }
     v1::SimulateResponse response;
     v1::StreamHeader* header = response.mutable_header();
-    *header->mutable_resolved() = convert::ToMessage(scenario_, label_);
+    *header->mutable_resolved() = convert::ResolvedMessage(requested_, scenario_);
     Result<InitialState> initial = ComputeInitialState(scenario_);
     if (initial.ok()) {
       *header->mutable_initial() = convert::ToMessage(*initial);
@@ -257,6 +258,7 @@ class SimulateCall : public std::enable_shared_from_this<SimulateCall> {
  private:
   const ServiceEnvironment& env_;
   const Scenario scenario_;
+  const v1::Scenario requested_;  // as the client sent it (the header's provenance)
   const std::string label_;
   const HistoryLayout layout_;
   const uint32_t batch_size_;
@@ -316,7 +318,7 @@ grpc::ServerWriteReactor<v1::SimulateResponse>* StartSimulate(grpc::CallbackServ
     if (response->has_batch()) ToWireLayout(response->mutable_batch(), channels);
   });
   auto call = std::make_shared<SimulateCall>(
-      env, std::move(scenario).value(), request.scenario().label(), std::move(layout), batch_size,
+      env, std::move(scenario).value(), request.scenario(), std::move(layout), batch_size,
       request.resume_from_sample(), request.include_events(), ends.outlet);
   call->Schedule();
   return ends.reactor;

@@ -36,9 +36,11 @@ double DampingFactorFromViscosity(double viscosity, double stiffness, double pla
 Parameters PresetParameters(Preset preset) {
   Parameters p;
   // Reading 2: the paper's figures fit Je = 3005.892 kg m^2, i.e. J_k such that
-  // sum_k (J_k + m_k d_k^2) + m4 l1^2 = Je with three equal links.
-  const double link_inertia =
-      preset == Preset::kPaperReproduction ? (3005.892 - 3000.0) / 3.0 - 5.0 * 0.25 : 0.4167;
+  // sum_k (J_k + m_k d_k^2) + m4 l1^2 = Je with three equal links:
+  // J_k = (3005.892 - 3000) / 3 - 5 * 0.25 = 0.714 exactly (in decimals; the
+  // expression in doubles gives 0.7139999999999418, which the API would then
+  // report as the preset's value).
+  const double link_inertia = preset == Preset::kPaperReproduction ? 0.714 : 0.4167;
   for (LinkParameters& l : p.links) {
     l.inertia = link_inertia;
     l.viscosity = ViscosityFromDampingFactor(0.1, l.stiffness, p.plate_mass);

@@ -55,7 +55,8 @@ TEST(Presets, AsPrintedIsTheDefaultWithThePrintedValues) {
 
 TEST(Presets, PaperReproductionUsesTheStatedEquivalentInertia) {
   const Scenario s = Resolve(R"({"preset": "paper_reproduction"})");
-  for (const LinkParameters& l : s.parameters.links) EXPECT_NEAR(l.inertia, 0.714, 1e-12);
+  // Exactly the decimal 0.714 (provenance logs print the preset value as given).
+  for (const LinkParameters& l : s.parameters.links) EXPECT_EQ(l.inertia, 0.714);
   EXPECT_NEAR(s.parameters.EquivalentInertia(), 3005.892, 1e-9);
   // Everything else equals the printed values.
   Scenario printed = Resolve("{}");

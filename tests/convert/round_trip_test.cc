@@ -9,6 +9,7 @@
 #include <string>
 
 #include "convert/angles.h"
+#include "convert/field_paths.h"
 #include "convert/scenario_conversion.h"
 #include "scenario_test_support.h"
 
@@ -194,6 +195,46 @@ TEST(RoundTrip, EveryFieldIsExplicit) {
   EXPECT_EQ(m.stop().kind(), v1::STOP_FIRST_SEMICYCLE);
   EXPECT_TRUE(m.stop().has_semicycles() && m.stop().has_final_time_s() &&
               m.stop().has_max_time_s());
+}
+
+// Issue 11.4: the resolved scenario keeps what was asked for, and its values
+// from presets are the exact decimals.
+TEST(RoundTrip, ResolvedMessageKeepsTheProvenance) {
+  const char* json = R"({"preset": "paper_reproduction", "label": "variant A",
+      "model": {"delta_l_m": 1e-4, "delta_b_m": 0.5, "damping_factor": 0.2}})";
+  const v1::Scenario request = testing::Message(json);
+  const Scenario resolved = testing::Resolve(json);
+  const v1::Scenario m = ResolvedMessage(request, resolved);
+  EXPECT_EQ(m.label(), "variant A");
+  const v1::Provenance& p = m.provenance();
+  EXPECT_EQ(p.preset(), "paper_reproduction");
+  EXPECT_EQ(p.delta_l_m(), 1e-4);
+  EXPECT_EQ(p.delta_b_m(), 0.5);
+  ASSERT_TRUE(p.has_damping_factor());
+  EXPECT_EQ(p.damping_factor(), 0.2);
+  EXPECT_FALSE(p.has_viscosity_n_s_per_m());
+  EXPECT_TRUE(p.start_short_by_delta_l());
+  // Preset values as the decimals they are, not 0.7139999999999418.
+  EXPECT_EQ(m.model().link1().inertia_kg_m2(), 0.714);
+  EXPECT_NE(ToJson(m).find("\"inertiaKgM2\": 0.714,"), std::string::npos) << ToJson(m);
+  // Re-run from the resolved message: the same scenario, the same provenance.
+  Result<Scenario> again = ResolveScenario(m);
+  ASSERT_TRUE(again.ok()) << again.status().message();
+  testing::ExpectSameScenario(*again, resolved);
+  EXPECT_EQ(ResolvedMessage(m, *again).provenance().SerializeAsString(), p.SerializeAsString());
+}
+
+TEST(RoundTrip, ProvenanceIsNotAParameter) {
+  // Ignored on input: a provenance that contradicts the values changes nothing.
+  v1::Scenario m = testing::Message(R"({"provenance": {"delta_l_m": 5, "preset": "bogus"}})");
+  Result<Scenario> s = ResolveScenario(m);
+  ASSERT_TRUE(s.ok()) << s.status().message();
+  testing::ExpectSameScenario(*s, testing::Resolve("{}"));
+  // Sweep axes / --set / sensitivities refuse its paths.
+  Result<std::string> path = CanonicalScenarioPath("provenance.delta_l_m", "sweep.axes[0].field");
+  ASSERT_FALSE(path.ok());
+  EXPECT_EQ(path.status().field(), "sweep.axes[0].field");
+  EXPECT_NE(path.status().rule().find("informational"), std::string::npos);
 }
 
 TEST(RoundTrip, ExplicitStateFromSolverStruct) {

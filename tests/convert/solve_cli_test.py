@@ -126,6 +126,17 @@ def test_invalid(binary, work):
         check(r.stdout == "", f"{text} {args}: nothing on stdout")
     missing = run(binary, "--scenario", os.path.join(work, "does-not-exist.json"))
     check(missing.returncode == 2, f"missing file: exit code {missing.returncode}")
+    # An endless file is refused after its first 4 MiB (it was read forever).
+    endless = run(binary, "--scenario", "/dev/zero")
+    check(endless.returncode == 2, f"/dev/zero: exit code {endless.returncode}")
+    check("--scenario" in endless.stderr and "MiB" in endless.stderr, f"/dev/zero: {endless.stderr}")
+    # Every problem of the scenario is named, not only the first.
+    path = write(os.path.join(work, "three.json"),
+                 '{"model": {"plate": {"mass_kg": -1}, "link2": {"length_m": 0}}, "solver": {"step_s": 1}}')
+    r = run(binary, "--scenario", path)
+    check(r.returncode == 2 and "(and 2 more)" in r.stderr, f"three problems: {r.stderr}")
+    for field in ("model.plate.mass_kg", "model.link2.length_m", "solver.step_s"):
+        check(f"\n  {field}: " in r.stderr, f"three problems: {field} not listed: {r.stderr}")
 
 
 def test_run_status(binary, work):

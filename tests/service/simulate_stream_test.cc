@@ -69,8 +69,10 @@ TEST_F(SimulateTest, FullSemicycleStreamEqualsInLibraryRunBitForBit) {
   EXPECT_EQ(stream.header->channels(kN2).unit(), "N");
   // The resolved scenario states every value (J_k = 0.714 under paper_reproduction)
   // and resolves to the same run.
-  EXPECT_NEAR(stream.header->resolved().model().link1().inertia_kg_m2(), 0.714, 1e-9);
+  EXPECT_EQ(stream.header->resolved().model().link1().inertia_kg_m2(), 0.714);
   EXPECT_EQ(stream.header->resolved().label(), "semicycle");
+  // ... beside what was asked for (issue 11.4: a provenance log keeps the preset).
+  EXPECT_EQ(stream.header->resolved().provenance().preset(), "paper_reproduction");
   EXPECT_DOUBLE_EQ(stream.header->initial().phi1_deg(), -30.0);
 
   EXPECT_EQ(stream.SampleCount(), reference.samples.size());

@@ -20,8 +20,13 @@ constexpr int kExitIo = 1;
 constexpr int kExitUsage = 2;
 constexpr int kExitRunStatus = 3;
 
+// The message, then every problem on its own line when there are several.
 int Fail(const std::string& what, const swingplate::Status& status) {
   std::cerr << "swingplate-solve: " << what << ": " << status.message() << "\n";
+  if (status.problems().size() > 1) {
+    for (const swingplate::FieldProblem& p : status.problems())
+      std::cerr << "  " << p.field << ": " << p.rule << "\n";
+  }
   return kExitUsage;
 }
 
@@ -83,11 +88,7 @@ int main(int argc, char** argv) {
   Result<Scenario> scenario = convert::ResolveScenario(*message);
   if (!scenario.ok()) return Fail("invalid scenario", scenario.status());
   if (print_resolved) {
-    v1::Scenario resolved = convert::ToMessage(*scenario, message->label());
-    // Every value is explicit (start_short_by_delta_l = false), so naming the
-    // requested preset is only informative and resolves to the same scenario.
-    if (!message->preset().empty()) resolved.set_preset(message->preset());
-    std::cout << convert::ToJson(resolved, !compact) << "\n";
+    std::cout << convert::ToJson(convert::ResolvedMessage(*message, *scenario), !compact) << "\n";
     return kExitOk;
   }
 

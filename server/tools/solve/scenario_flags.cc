@@ -2,11 +2,11 @@
 
 #include <charconv>
 #include <fstream>
-#include <sstream>
 #include <string_view>
 
 #include "convert/field_paths.h"
 #include "convert/scenario_conversion.h"
+#include "text/excerpt.h"
 
 namespace swingplate::solve {
 namespace {
@@ -19,13 +19,26 @@ std::optional<double> ParseNumber(std::string_view text) {
   return value;
 }
 
+// A scenario is a few kilobytes; the bound keeps /dev/zero or a wrong file
+// from being read forever (the server's own limit is its message size).
+constexpr size_t kMaxScenarioFileBytes = 4u << 20;
+
 Result<v1::Scenario> ReadScenarioFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) return Status::InvalidArgument("--scenario", "cannot open \"" + path + "\"");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) return Status::InvalidArgument("--scenario", "cannot read \"" + path + "\"");
-  return convert::ScenarioFromJson(text.str());
+  if (!in) return Status::InvalidArgument("--scenario", "cannot open " + Excerpt(path));
+  std::string text;
+  char chunk[1 << 16];
+  while (in && text.size() <= kMaxScenarioFileBytes) {
+    in.read(chunk, sizeof chunk);
+    text.append(chunk, static_cast<size_t>(in.gcount()));
+  }
+  if (in.bad()) return Status::InvalidArgument("--scenario", "cannot read " + Excerpt(path));
+  if (text.size() > kMaxScenarioFileBytes) {
+    return Status::InvalidArgument("--scenario", Excerpt(path) + " is larger than " +
+                                                     std::to_string(kMaxScenarioFileBytes >> 20) +
+                                                     " MiB (not a scenario JSON file)");
+  }
+  return convert::ScenarioFromJson(text);
 }
 
 // first_semicycle | semicycles:N | time:T

@@ -74,6 +74,8 @@ void CheckMessageRules(const v1::Scenario& message, ProblemList* problems_out) {
   ProblemList& problems = *problems_out;
   Status internal = ForEachSetNumber(
       message, [&problems](const std::string& path, const FieldDescriptor&, double value) {
+        // Informational (scenario.proto, Provenance): never checked or used.
+        if (path.rfind("provenance.", 0) == 0) return Status::Ok();
         const ParameterSpec* spec = FindParameterSpec(path);
         // A numeric field missing from the table is a programming error (a test
         // checks the table covers the proto), not the user's.

@@ -25,6 +25,7 @@ void CollectNumericPaths(const Descriptor& type, const std::string& prefix,
   for (int i = 0; i < type.field_count(); ++i) {
     const FieldDescriptor& f = *type.field(i);
     const std::string path = prefix + f.name();
+    if (path == "provenance") continue;  // informational, not a parameter (scenario.proto)
     if (f.cpp_type() == FieldDescriptor::CPPTYPE_MESSAGE) {
       CollectNumericPaths(*f.message_type(), path + ".", out);
     } else if (f.cpp_type() != FieldDescriptor::CPPTYPE_STRING &&

@@ -216,7 +216,7 @@ TEST(RoundTrip, ResolvedMessageKeepsTheProvenance) {
   EXPECT_TRUE(p.start_short_by_delta_l());
   // Preset values as the decimals they are, not 0.7139999999999418.
   EXPECT_EQ(m.model().link1().inertia_kg_m2(), 0.714);
-  EXPECT_NE(ToJson(m).find("\"inertiaKgM2\": 0.714,"), std::string::npos) << ToJson(m);
+  EXPECT_NE(ToJson(m).find("\"inertia_kg_m2\": 0.714,"), std::string::npos) << ToJson(m);
   // Re-run from the resolved message: the same scenario, the same provenance.
   Result<Scenario> again = ResolveScenario(m);
   ASSERT_TRUE(again.ok()) << again.status().message();

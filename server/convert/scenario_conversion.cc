@@ -7,6 +7,7 @@
 
 #include "convert/angles.h"
 #include "convert/message_rules.h"
+#include "status/problem_list.h"
 
 namespace swingplate::convert {
 namespace {
@@ -172,9 +173,13 @@ StopCondition ResolveStop(const v1::StopCondition& in) {
 }  // namespace
 
 Result<Scenario> ResolveScenario(const v1::Scenario& message) {
+  // Steps 1 and 8a: every problem the message itself shows, all reported;
+  // the resolved values are checked only for a message without any.
+  ProblemList problems;
   Result<Preset> preset = ParsePreset(message.preset());
-  if (!preset.ok()) return Status::InvalidArgument("preset", preset.status().rule());
-  if (Status s = CheckMessageRules(message); !s.ok()) return s;
+  if (!preset.ok()) problems.Add("preset", preset.status().rule());
+  CheckMessageRules(message, &problems);
+  if (!problems.empty()) return problems.ToStatus();
 
   Scenario scenario;
   scenario.parameters = ResolveParameters(message.model(), *preset);
@@ -291,6 +296,38 @@ v1::Scenario ToMessage(const Scenario& scenario, std::string_view label) {
   sm.set_semicycles(static_cast<uint32_t>(st.semicycles));
   sm.set_final_time_s(st.final_time);
   sm.set_max_time_s(st.max_time);
+  return out;
+}
+
+namespace {
+
+// What `requested` asked for (scenario.proto, Provenance).
+v1::Provenance ProvenanceOf(const v1::Scenario& requested) {
+  if (requested.has_provenance()) return requested.provenance();  // already resolved once
+  v1::Provenance p;
+  const Result<Preset> preset = ParsePreset(requested.preset());
+  p.set_preset(std::string(PresetName(preset.ok() ? *preset : Preset::kAsPrinted)));
+  const v1::Model& m = requested.model();
+  p.set_delta_l_m(m.delta_l_m());
+  p.set_delta_b_m(m.delta_b_m());
+  if (m.has_damping_factor()) p.set_damping_factor(m.damping_factor());
+  if (m.has_viscosity_n_s_per_m()) p.set_viscosity_n_s_per_m(m.viscosity_n_s_per_m());
+  const v1::Equilibrium& e = requested.initial().equilibrium();
+  const bool equilibrium = !requested.initial().has_explicit_state();
+  p.set_start_short_by_delta_l(equilibrium && (e.has_start_short_by_delta_l()
+                                                   ? e.start_short_by_delta_l()
+                                                   : p.preset() == "paper_reproduction"));
+  return p;
+}
+
+}  // namespace
+
+v1::Scenario ResolvedMessage(const v1::Scenario& requested, const Scenario& resolved) {
+  v1::Scenario out = ToMessage(resolved, requested.label());
+  *out.mutable_provenance() = ProvenanceOf(requested);
+  // Every value is explicit (start_short_by_delta_l = false), so naming the
+  // requested preset only tells the defaults' origin; it resolves the same.
+  out.set_preset(out.provenance().preset());
   return out;
 }
 

@@ -96,7 +96,8 @@ struct JobManager::RunningJob {
   bool paused = false;
 };
 
-JobManager::JobManager(JobStore* store, const ServiceEnvironment* env) : store_(store), env_(env) {
+JobManager::JobManager(JobStore* store, const ServiceEnvironment* env, JobRetention retention)
+    : store_(store), env_(env), retention_(retention) {
   housekeeper_ = std::thread([this] { Housekeep(); });
 }
 
@@ -111,16 +112,63 @@ JobManager::Clock::time_point JobManager::WallDeadline(double elapsed_before_s) 
 
 void JobManager::Housekeep() {
   std::unique_lock<std::mutex> lock(mu_);
+  Clock::time_point next_retention = Clock::now();
   while (!paused_) {
-    Clock::time_point next = Clock::now() + kHousekeepingPeriod;
+    Clock::time_point next = std::min(next_retention, Clock::now() + kHousekeepingPeriod);
     for (const auto& [id, job] : running_) {
       if (!job->stop.load()) next = std::min(next, job->deadline);
     }
-    housekeeping_cv_.wait_until(lock, next);
+    if (!retention_due_) housekeeping_cv_.wait_until(lock, next);
     if (paused_) return;
+    const bool retain = retention_due_ || Clock::now() >= next_retention;
+    retention_due_ = false;
     lock.unlock();
     ExpireOverdue(Clock::now());
+    if (retain) {
+      ApplyRetention();
+      next_retention = Clock::now() + RetentionPeriod();
+    }
     lock.lock();
+  }
+}
+
+JobManager::Clock::duration JobManager::RetentionPeriod() const {
+  const double s = retention_.max_age_s > 0 ? std::clamp(retention_.max_age_s / 4, 0.1, 60.0) : 60;
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
+
+bool JobManager::IsRunning(const std::string& job_id) const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return running_.count(job_id) > 0;
+}
+
+void JobManager::ApplyRetention() {
+  if (retention_.max_age_s <= 0 && retention_.max_bytes == 0) return;
+  Result<std::vector<FinishedJobInfo>> finished = store_->FinishedJobs();
+  Result<uint64_t> total = finished.ok() ? store_->TotalBytes() : finished.status();
+  if (!total.ok()) {
+    Log(LogLevel::kError, "job retention failed", {{"error", total.status().message()}});
+    return;
+  }
+  const double now = UnixNow();
+  uint64_t bytes = *total;
+  for (const FinishedJobInfo& job : *finished) {  // the earliest finished first
+    const bool old = retention_.max_age_s > 0 && now - job.finished_unix_s > retention_.max_age_s;
+    const bool over = retention_.max_bytes > 0 && bytes > retention_.max_bytes;
+    if (!old && !over) break;  // every later job is newer, and the total only falls
+    if (IsRunning(job.job_id)) continue;
+    Result<bool> removed = store_->DeleteFinishedJob(job.job_id);
+    if (!removed.ok()) {
+      Log(LogLevel::kError, "job retention failed", {{"error", removed.status().message()}});
+      return;
+    }
+    if (!*removed) continue;
+    bytes -= std::min(bytes, job.bytes);
+    Log(LogLevel::kInfo, "job removed",
+        {{"job_id", job.job_id},
+         {"reason", old ? "age" : "size"},
+         {"bytes", std::to_string(job.bytes)}});
+    Notify(job.job_id);
   }
 }
 
@@ -354,7 +402,9 @@ void JobManager::Finished(const std::shared_ptr<RunningJob>& job, bool stopped) 
     std::lock_guard<std::mutex> lock(mu_);
     auto it = running_.find(job_id);
     if (it != running_.end() && it->second == job) running_.erase(it);
+    retention_due_ = true;
   }
+  housekeeping_cv_.notify_all();
   {
     std::lock_guard<std::mutex> lock(job->mu);
     job->window.reset();  // breaks the job <-> window reference cycle

@@ -17,6 +17,14 @@
 // across restarts (Progress.elapsed_s), reaches max_job_wall_s: it ends FAILED
 // with an error naming the limit, its finished points kept.
 //
+// Retention: the same thread removes finished jobs (SUCCEEDED, FAILED,
+// CANCELLED) whose finish is older than JobRetention::max_age_s, and, while
+// the database holds more than JobRetention::max_bytes, the earliest finished
+// ones; never a job that is still running (a cancelled one whose points are
+// still stopping included) and never a record it cannot read. It runs at
+// start, after every job that ends, and periodically (every max_age_s / 4,
+// between 0.1 s and 60 s). Watchers of a removed job end with NOT_FOUND.
+//
 // Thread safety: all public methods may be called from any thread.
 #pragma once
 
@@ -38,9 +46,15 @@
 
 namespace swingplate::service {
 
+// What finished jobs the store keeps (0: no limit of that kind).
+struct JobRetention {
+  double max_age_s = 7 * 86400.0;
+  uint64_t max_bytes = uint64_t{4} << 30;
+};
+
 class JobManager {
  public:
-  JobManager(JobStore* store, const ServiceEnvironment* env);
+  JobManager(JobStore* store, const ServiceEnvironment* env, JobRetention retention = {});
   ~JobManager();  // Pause()s
 
   // Validates the request (every point), then creates the job or, for a known
@@ -75,6 +89,9 @@ class JobManager {
   Clock::time_point WallDeadline(double elapsed_before_s) const;
   void Housekeep();  // the housekeeping thread's loop
   void ExpireOverdue(Clock::time_point now);
+  Clock::duration RetentionPeriod() const;
+  void ApplyRetention();
+  bool IsRunning(const std::string& job_id) const;
   // Starts (or resumes) `stored`; its plan was validated when it was submitted.
   Status Start(const StoredJob& stored);
   void RunJobPoint(const std::shared_ptr<RunningJob>& job, uint64_t index);
@@ -83,6 +100,7 @@ class JobManager {
 
   JobStore* store_;
   const ServiceEnvironment* env_;
+  const JobRetention retention_;
 
   mutable std::mutex mu_;
   std::map<std::string, std::shared_ptr<RunningJob>> running_;
@@ -94,7 +112,8 @@ class JobManager {
   };
   std::map<uint64_t, Watcher> watchers_;
   uint64_t next_token_ = 1;
-  std::condition_variable housekeeping_cv_;  // with mu_: paused_ or running_ changed
+  std::condition_variable housekeeping_cv_;  // with mu_: paused_, running_ or retention_due_
+  bool retention_due_ = true;                // a job ended since the last pass (or start)
   std::mutex housekeeper_mu_;                // joins the thread once
   std::thread housekeeper_;                  // last: started when the rest exists
 };

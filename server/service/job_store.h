@@ -33,6 +33,13 @@ struct StoredResult {
   v1::PointResult result;
 };
 
+// A terminal job as retention sees it.
+struct FinishedJobInfo {
+  std::string job_id;
+  double finished_unix_s = 0;
+  uint64_t bytes = 0;  // as JobBytes()
+};
+
 struct JobPage {
   std::vector<v1::Job> jobs;
   std::string next_page_token;  // empty: no more
@@ -82,6 +89,12 @@ class JobStore {
   // of all jobs: what the storage quotas count (service_limits.h).
   virtual Result<uint64_t> JobBytes(std::string_view job_id) = 0;
   virtual Result<uint64_t> TotalBytes() = 0;
+
+  // Terminal jobs whose record can be read, the earliest finished first.
+  virtual Result<std::vector<FinishedJobInfo>> FinishedJobs() = 0;
+  // Removes a terminal job and its results in one transaction; false (nothing
+  // removed) when there is no such job or it is not terminal.
+  virtual Result<bool> DeleteFinishedJob(std::string_view job_id) = 0;
 };
 
 }  // namespace swingplate::service

@@ -65,7 +65,7 @@ Result<std::unique_ptr<SwingplateServer>> SwingplateServer::Start(const ServerOp
     s->health_->SetServing(name, false);
   }
   s->env_.health = s->health_.get();
-  s->jobs_ = std::make_unique<JobManager>(s->store_.get(), &s->env_);
+  s->jobs_ = std::make_unique<JobManager>(s->store_.get(), &s->env_, options.job_retention);
   s->simulation_ = std::make_unique<SimulationServiceImpl>(&s->env_);
   s->job_service_ = std::make_unique<JobServiceImpl>(s->jobs_.get(), &s->env_);
   Result<std::unique_ptr<ReflectionDatabase>> reflection = ReflectionDatabase::Create(

@@ -37,6 +37,7 @@ struct ServerOptions {
   unsigned threads = 0;                    // workers; 0 = the CPUs this process may use
   std::string db_path = "swingplate-jobs.sqlite";
   ServiceLimits limits;
+  JobRetention job_retention;
   std::string tls_cert_file;  // PEM; both or neither
   std::string tls_key_file;
   size_t stream_queue_messages = 8;

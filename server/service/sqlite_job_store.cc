@@ -2,6 +2,7 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <charconv>
 #include <string>
 #include <utility>
@@ -410,6 +411,48 @@ Result<uint64_t> SqliteJobStore::TotalBytes() {
       "SELECT COALESCE((SELECT SUM(length(job) + length(request)) FROM jobs), 0)"
       " + COALESCE((SELECT SUM(length(result)) FROM results), 0)",
       "");
+}
+
+Result<std::vector<FinishedJobInfo>> SqliteJobStore::FinishedJobs() {
+  std::lock_guard<std::mutex> lock(mu_);
+  Statement q(db_,
+              "SELECT job_id, job, length(job) + length(request) + COALESCE((SELECT "
+              "SUM(length(result)) FROM results WHERE results.job_id = jobs.job_id), 0) "
+              "FROM jobs WHERE state IN (?, ?, ?)");
+  q.Bind(1, static_cast<int64_t>(v1::JOB_STATE_SUCCEEDED))
+      .Bind(2, static_cast<int64_t>(v1::JOB_STATE_FAILED))
+      .Bind(3, static_cast<int64_t>(v1::JOB_STATE_CANCELLED));
+  std::vector<FinishedJobInfo> out;
+  while (q.Step()) {
+    v1::Job job;
+    if (!job.ParseFromString(q.Blob(1))) continue;  // a damaged record is kept for inspection
+    out.push_back({job.job_id(), job.finished_unix_s(), static_cast<uint64_t>(q.Int(2))});
+  }
+  if (!q.ok()) return q.error();
+  std::stable_sort(out.begin(), out.end(), [](const FinishedJobInfo& a, const FinishedJobInfo& b) {
+    return a.finished_unix_s < b.finished_unix_s;
+  });
+  return out;
+}
+
+Result<bool> SqliteJobStore::DeleteFinishedJob(std::string_view job_id) {
+  std::lock_guard<std::mutex> lock(mu_);
+  Transaction tx(db_);
+  if (!tx.status().ok()) return tx.status();
+  Statement job(db_, "DELETE FROM jobs WHERE job_id = ? AND state IN (?, ?, ?)");
+  job.Bind(1, job_id)
+      .Bind(2, static_cast<int64_t>(v1::JOB_STATE_SUCCEEDED))
+      .Bind(3, static_cast<int64_t>(v1::JOB_STATE_FAILED))
+      .Bind(4, static_cast<int64_t>(v1::JOB_STATE_CANCELLED));
+  job.Step();
+  if (!job.ok()) return job.error();
+  if (sqlite3_changes(db_) == 0) return false;
+  Statement results(db_, "DELETE FROM results WHERE job_id = ?");
+  results.Bind(1, job_id);
+  results.Step();
+  if (!results.ok()) return results.error();
+  if (Status s = tx.Commit(); !s.ok()) return s;
+  return true;
 }
 
 }  // namespace swingplate::service

@@ -45,6 +45,8 @@ class SqliteJobStore final : public JobStore {
   Result<std::vector<StoredJob>> UnfinishedJobs() override;
   Result<uint64_t> JobBytes(std::string_view job_id) override;
   Result<uint64_t> TotalBytes() override;
+  Result<std::vector<FinishedJobInfo>> FinishedJobs() override;
+  Result<bool> DeleteFinishedJob(std::string_view job_id) override;
 
  private:
   SqliteJobStore(sqlite3* db, std::unique_ptr<FileLock> lock) : lock_(std::move(lock)), db_(db) {}

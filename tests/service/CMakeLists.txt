@@ -18,6 +18,7 @@ foreach(test
     connection_age_test
     job_database_test
     job_limits_test
+    job_retention_test
     health_reflection_test
     call_guard_test)
   add_executable(service_${test} ${test}.cc)

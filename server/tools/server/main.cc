@@ -121,6 +121,14 @@ int main(int argc, char** argv) {
                  "finished points kept")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  app.add_option("--job-retention-s", options.job_retention.max_age_s,
+                 "finished jobs older than this many seconds are removed (0 = kept)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--job-retention-bytes", options.job_retention.max_bytes,
+                 "while the job database holds more, the earliest finished jobs are removed "
+                 "(0 = no limit)")
+      ->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -8,6 +8,11 @@
 // arrival index (0, 1, 2, ... in the order the results were stored; WatchJob
 // resumes by arrival index).
 //
+// A stored message that does not parse fails only its own job: the calls that
+// read it answer DATA_LOSS naming the job (and the point), ListJobs lists such
+// a job from its columns with the problem as its error, and UnfinishedJobs
+// skips it.
+//
 // Thread safety: implementations must allow calls from any thread.
 #pragma once
 

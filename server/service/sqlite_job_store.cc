@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "service/call_log.h"
+
 namespace swingplate::service {
 namespace {
 
@@ -41,8 +43,11 @@ class Statement {
   Statement& operator=(const Statement&) = delete;
 
   bool ok() const { return rc_ == SQLITE_OK || rc_ == SQLITE_ROW || rc_ == SQLITE_DONE; }
+  // A page SQLite finds damaged (SQLITE_CORRUPT) is lost data, as a record
+  // that does not parse; anything else is the server's problem.
   Status error() const {
-    return Status::Internal(std::string("job database: ") + sqlite3_errmsg(db_));
+    const std::string message = std::string("job database: ") + sqlite3_errmsg(db_);
+    return (rc_ & 0xff) == SQLITE_CORRUPT ? Status::DataLoss(message) : Status::Internal(message);
   }
 
   Statement& Bind(int i, std::string_view text) {
@@ -69,6 +74,10 @@ class Statement {
     return rc_ == SQLITE_ROW;
   }
   int64_t Int(int col) const { return sqlite3_column_int64(stmt_, col); }
+  std::string Text(int col) const {
+    const unsigned char* p = sqlite3_column_text(stmt_, col);
+    return p == nullptr ? std::string() : std::string(reinterpret_cast<const char*>(p));
+  }
   sqlite3_stmt* raw() const { return stmt_; }
   std::string Blob(int col) const {
     const void* p = sqlite3_column_blob(stmt_, col);
@@ -113,15 +122,25 @@ class Transaction {
   bool committed_ = false;
 };
 
-Status Corrupt(std::string_view what) {
-  return Status::Internal("job database: cannot parse a stored " + std::string(what));
+// A stored message that does not parse: DATA_LOSS for its own job only
+// (every query reads one job's rows, and listings replace the record).
+Status Damaged(std::string_view what, const std::string& job_id) {
+  return Status::DataLoss("job database: the stored " + std::string(what) + " of job " + job_id +
+                          " is damaged (it does not parse); other jobs are not affected");
 }
 
-Result<StoredJob> ParseJob(const Statement& row, int job_col, int request_col) {
+// Rows of (job_id, job, request) from column `first` on.
+Result<StoredJob> ParseJob(const Statement& row, int first) {
   StoredJob out;
-  if (!out.job.ParseFromString(row.Blob(job_col))) return Corrupt("job");
-  if (!out.request.ParseFromString(row.Blob(request_col))) return Corrupt("job request");
+  if (!out.job.ParseFromString(row.Blob(first + 1))) return Damaged("record", row.Text(first));
+  if (!out.request.ParseFromString(row.Blob(first + 2))) {
+    return Damaged("request", row.Text(first));
+  }
   return out;
+}
+
+Status DamagedResult(std::string_view job_id, int64_t point_index) {
+  return Damaged("result of point " + std::to_string(point_index), std::string(job_id));
 }
 
 // PRAGMA quick_check: "ok", or the first problem found (an error of the
@@ -189,10 +208,10 @@ Result<std::pair<StoredJob, bool>> SqliteJobStore::CreateJob(const StoredJob& jo
   Transaction tx(db_);
   if (!tx.status().ok()) return tx.status();
   {
-    Statement find(db_, "SELECT job, request FROM jobs WHERE request_id = ?");
+    Statement find(db_, "SELECT job_id, job, request FROM jobs WHERE request_id = ?");
     find.Bind(1, job.job.request_id());
     if (find.Step()) {
-      Result<StoredJob> existing = ParseJob(find, 0, 1);
+      Result<StoredJob> existing = ParseJob(find, 0);
       if (!existing.ok()) return existing.status();
       return std::make_pair(std::move(existing).value(), false);
     }
@@ -214,11 +233,12 @@ Result<std::pair<StoredJob, bool>> SqliteJobStore::CreateJob(const StoredJob& jo
 Result<std::optional<StoredJob>> SqliteJobStore::GetJobWhere(const char* column,
                                                              std::string_view value) {
   std::lock_guard<std::mutex> lock(mu_);
-  const std::string sql = std::string("SELECT job, request FROM jobs WHERE ") + column + " = ?";
+  const std::string sql =
+      std::string("SELECT job_id, job, request FROM jobs WHERE ") + column + " = ?";
   Statement q(db_, sql.c_str());
   q.Bind(1, value);
   if (q.Step()) {
-    Result<StoredJob> job = ParseJob(q, 0, 1);
+    Result<StoredJob> job = ParseJob(q, 0);
     if (!job.ok()) return job.status();
     return std::optional<StoredJob>(std::move(job).value());
   }
@@ -287,14 +307,14 @@ Result<std::vector<StoredResult>> SqliteJobStore::ResultsByArrival(std::string_v
                                                                    uint64_t from, size_t limit) {
   std::lock_guard<std::mutex> lock(mu_);
   Statement q(db_,
-              "SELECT arrival, result FROM results WHERE job_id = ? AND arrival >= ? "
+              "SELECT arrival, result, point_index FROM results WHERE job_id = ? AND arrival >= ? "
               "ORDER BY arrival LIMIT ?");
   q.Bind(1, job_id).Bind(2, static_cast<int64_t>(from)).Bind(3, static_cast<int64_t>(limit));
   std::vector<StoredResult> out;
   while (q.Step()) {
     StoredResult r;
     r.arrival = static_cast<uint64_t>(q.Int(0));
-    if (!r.result.ParseFromString(q.Blob(1))) return Corrupt("result");
+    if (!r.result.ParseFromString(q.Blob(1))) return DamagedResult(job_id, q.Int(2));
     out.push_back(std::move(r));
   }
   if (!q.ok()) return q.error();
@@ -321,7 +341,7 @@ Result<std::vector<v1::PointResult>> SqliteJobStore::ResultsByIndex(std::string_
       break;
     }
     v1::PointResult r;
-    if (!r.ParseFromString(blob)) return Corrupt("result");
+    if (!r.ParseFromString(blob)) return DamagedResult(job_id, q.Int(0));
     bytes += blob.size();
     out.push_back(std::move(r));
   }
@@ -351,8 +371,8 @@ Result<JobPage> SqliteJobStore::ListJobs(v1::JobState state, size_t page_size,
   }
   std::lock_guard<std::mutex> lock(mu_);
   Statement q(db_,
-              "SELECT seq, job, request FROM jobs WHERE seq > ? AND (? = 0 OR state = ?) "
-              "ORDER BY seq LIMIT ?");
+              "SELECT seq, job_id, job, request, request_id, state FROM jobs "
+              "WHERE seq > ? AND (? = 0 OR state = ?) ORDER BY seq LIMIT ?");
   q.Bind(1, after)
       .Bind(2, static_cast<int64_t>(state))
       .Bind(3, static_cast<int64_t>(state))
@@ -364,9 +384,19 @@ Result<JobPage> SqliteJobStore::ListJobs(v1::JobState state, size_t page_size,
       page.next_page_token = std::to_string(last);
       break;
     }
-    Result<StoredJob> job = ParseJob(q, 1, 2);
-    if (!job.ok()) return job.status();
-    page.jobs.push_back(std::move(job->job));
+    Result<StoredJob> job = ParseJob(q, 1);
+    if (job.ok()) {
+      page.jobs.push_back(std::move(job->job));
+    } else {  // listed from its columns, with what is wrong as its error
+      v1::Job& listed = page.jobs.emplace_back();
+      listed.set_job_id(q.Text(1));
+      listed.set_request_id(q.Text(4));
+      const int64_t stored_state = q.Int(5);
+      listed.set_state(v1::JobState_IsValid(static_cast<int>(stored_state))
+                           ? static_cast<v1::JobState>(stored_state)
+                           : v1::JOB_STATE_UNSPECIFIED);
+      listed.set_error(job.status().message());
+    }
     last = q.Int(0);
   }
   if (!q.ok()) return q.error();
@@ -375,13 +405,16 @@ Result<JobPage> SqliteJobStore::ListJobs(v1::JobState state, size_t page_size,
 
 Result<std::vector<StoredJob>> SqliteJobStore::UnfinishedJobs() {
   std::lock_guard<std::mutex> lock(mu_);
-  Statement q(db_, "SELECT job, request FROM jobs WHERE state IN (?, ?) ORDER BY seq");
+  Statement q(db_, "SELECT job_id, job, request FROM jobs WHERE state IN (?, ?) ORDER BY seq");
   q.Bind(1, static_cast<int64_t>(v1::JOB_STATE_QUEUED))
       .Bind(2, static_cast<int64_t>(v1::JOB_STATE_RUNNING));
   std::vector<StoredJob> out;
   while (q.Step()) {
-    Result<StoredJob> job = ParseJob(q, 0, 1);
-    if (!job.ok()) return job.status();
+    Result<StoredJob> job = ParseJob(q, 0);
+    if (!job.ok()) {  // not resumed; GetJob answers DATA_LOSS for it, the others resume
+      Log(LogLevel::kError, "job not resumed", {{"error", job.status().message()}});
+      continue;
+    }
     if (!IsTerminal(job->job.state())) out.push_back(std::move(job).value());
   }
   if (!q.ok()) return q.error();

@@ -19,6 +19,7 @@ foreach(test
     job_database_test
     job_limits_test
     job_retention_test
+    damaged_rows_test
     health_reflection_test
     call_guard_test)
   add_executable(service_${test} ${test}.cc)
@@ -26,3 +27,5 @@ foreach(test
   target_compile_options(service_${test} PRIVATE ${SWINGPLATE_WARNINGS})
   gtest_discover_tests(service_${test} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS service TIMEOUT 120)
 endforeach()
+# Writes bad bytes into a job database as another connection would.
+target_link_libraries(service_damaged_rows_test PRIVATE SQLite::SQLite3)

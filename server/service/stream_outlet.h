@@ -20,7 +20,10 @@
 // Lifetime: Create() returns the reactor for the handler to hand to gRPC and
 // a shared_ptr the producer keeps. The reactor deletes itself in OnDone(); the
 // outlet never touches it after Finish() (the decision to write or finish is
-// taken under one mutex, so a write is never started after Finish).
+// taken under one mutex, so a write is never started after Finish). OnDone()
+// also drops the resume and cancel hooks, which usually hold the producer:
+// the producer and its outlet die with their last outside reference
+// (StreamGauges::live_outlets counts the outlets alive).
 //
 // Thread safety: every public method may be called from any thread.
 #pragma once
@@ -63,6 +66,7 @@ class StreamOutlet {
     outlet->reactor_ = reactor;
     return {reactor, outlet};
   }
+  ~StreamOutlet() { StreamGauges::live_outlets.fetch_sub(1, std::memory_order_relaxed); }
 
   // Queues `message` (moved from only when accepted). Without `force` it is
   // refused (false) when the queue is full; it is always refused after
@@ -96,13 +100,13 @@ class StreamOutlet {
     return !cancelled_ && queue_.size() < capacity_;
   }
 
-  // Returns false (nothing stored) when there is room or the call is cancelled:
-  // the caller continues at once. Otherwise stores `resume`, to be run once
+  // Returns false (nothing stored) when there is room or the call is cancelled
+  // or done: the caller continues at once. Otherwise stores `resume`, to be run once
   // (from a gRPC thread; it must only schedule work) when the queue is half
   // empty or the call is cancelled, and returns true.
   bool ParkUntilSpace(std::function<void()> resume) {
     std::lock_guard<std::mutex> lock(mu_);
-    if (cancelled_ || queue_.size() < capacity_) return false;
+    if (cancelled_ || done_ || queue_.size() < capacity_) return false;
     resume_ = std::move(resume);
     StreamGauges::parks.fetch_add(1, std::memory_order_relaxed);
     return true;
@@ -114,6 +118,7 @@ class StreamOutlet {
   void OnCancelled(std::function<void()> hook) {
     {
       std::lock_guard<std::mutex> lock(mu_);
+      if (done_) return;  // finished without a cancel: the hook would never run
       if (!cancelled_) {
         cancel_hook_ = std::move(hook);
         return;
@@ -179,7 +184,9 @@ class StreamOutlet {
   };
 
   StreamOutlet(size_t capacity, WorkerPool* writer, DoneCallback on_done)
-      : capacity_(std::max<size_t>(1, capacity)), writer_(writer), on_done_(std::move(on_done)) {}
+      : capacity_(std::max<size_t>(1, capacity)), writer_(writer), on_done_(std::move(on_done)) {
+    StreamGauges::live_outlets.fetch_add(1, std::memory_order_relaxed);
+  }
 
   // Decides the next step; only one of "write" and "finish" can be chosen, and
   // never while a write is in flight.
@@ -254,11 +261,18 @@ class StreamOutlet {
 
   void OnDone() {
     grpc::Status status;
+    std::function<void()> resume, cancel_hook;  // destroyed outside the lock
     {
       std::lock_guard<std::mutex> lock(mu_);
+      done_ = true;
       status = cancelled_ && final_status_.ok()
                    ? grpc::Status(grpc::StatusCode::CANCELLED, "call cancelled")
                    : final_status_;
+      // Nothing is cancelled or resumed after the call is done. The hooks
+      // capture their producer, which holds this outlet: dropping them breaks
+      // that cycle (a WatchJob that ended without a cancel leaked its call).
+      resume = std::exchange(resume_, nullptr);
+      cancel_hook = std::exchange(cancel_hook_, nullptr);
     }
     if (on_done_) on_done_(status);
   }
@@ -276,6 +290,7 @@ class StreamOutlet {
   bool write_in_flight_ = false;
   bool closing_ = false;
   bool finished_ = false;
+  bool done_ = false;  // OnDone ran: the reactor is gone
   bool cancelled_ = false;
   std::atomic<bool> cancel_flag_{false};
   grpc::Status final_status_;

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "convert/scenario_conversion.h"
+#include "service/stream_gauges.h"
 #include "service_test_support.h"
 
 namespace swingplate::testing {
@@ -295,6 +296,35 @@ TEST(JobsLimitTest, ConcurrentJobsLimit) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   } while (std::chrono::steady_clock::now() < until);
   EXPECT_TRUE(s.ok()) << s.error_message();
+}
+
+// Every WatchJob that ends without a client cancel used to leak its call and
+// outlet (a cycle through the outlet's cancel hook, issue 9.4): the outlets
+// alive return to their former count once the streams are done.
+TEST_F(JobsTest, WatchesThatEndNormallyFreeTheirStreams) {
+  using service::StreamGauges;
+  v1::Job job;
+  ASSERT_TRUE(Submit(jobs(), SweepJob("leak", 2), &job).ok());
+  ASSERT_TRUE(Watch(jobs(), job.job_id()).status.ok());  // runs the job to its end
+  auto settled = [](int64_t expected) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (StreamGauges::live_outlets.load() != expected &&
+           std::chrono::steady_clock::now() < until) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return StreamGauges::live_outlets.load();
+  };
+  const int64_t before = settled(0);  // 0 unless an earlier test in this process leaked
+  for (int i = 0; i < 20; ++i) {
+    const Watched watched = Watch(jobs(), job.job_id());
+    ASSERT_TRUE(watched.status.ok()) << watched.status.error_message();
+    EXPECT_EQ(watched.results.size(), 2u);
+  }
+  // A watch that ends with an error (no such job) and one of a running job.
+  EXPECT_EQ(Watch(jobs(), "job-none").status.error_code(), grpc::StatusCode::NOT_FOUND);
+  ASSERT_TRUE(Submit(jobs(), SweepJob("leak-running", 3), &job).ok());
+  EXPECT_TRUE(Watch(jobs(), job.job_id()).status.ok());
+  EXPECT_EQ(settled(before), before);
 }
 
 }  // namespace

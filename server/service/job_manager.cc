@@ -123,11 +123,12 @@ void JobManager::Housekeep() {
     const bool retain = retention_due_ || Clock::now() >= next_retention;
     retention_due_ = false;
     lock.unlock();
-    ExpireOverdue(Clock::now());
-    if (retain) {
-      ApplyRetention();
-      next_retention = Clock::now() + RetentionPeriod();
-    }
+    // An exception (bad_alloc) is logged by the guard; the thread goes on.
+    (void)Guard("job housekeeping", [&] {
+      ExpireOverdue(Clock::now());
+      if (retain) ApplyRetention();
+    });
+    if (retain) next_retention = Clock::now() + RetentionPeriod();
     lock.lock();
   }
 }

@@ -57,6 +57,11 @@ spec:
         - name: server
           image: swingplate:0.1.0          # push to your registry and set it here
           imagePullPolicy: IfNotPresent
+          # The job store within the database volume (2Gi): all jobs may take
+          # 1.5 GB (SQLite's pages and WAL need the rest), one job 1 GB, and
+          # finished jobs beyond 1 GB are removed, the earliest first.
+          args: ["--max-stored-job-bytes", "1500000000", "--max-job-bytes", "1000000000",
+                 "--job-retention-bytes", "1000000000"]
           ports:
             - name: grpc
               containerPort: 50051

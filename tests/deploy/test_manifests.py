@@ -200,6 +200,24 @@ def test_server_deployment_probes_drains_and_keeps_the_database_on_a_volume(k8s,
         f"terminationGracePeriodSeconds must exceed preStop + drain delay + grace = {drain} s"
 
 
+def test_server_job_store_quotas_fit_the_database_volume(k8s):
+    spec = pod_spec(server_deployment(k8s))
+    (server,) = spec["containers"]
+    words = server.get("command", []) + server.get("args", [])
+    flags = {w: int(words[i + 1]) for i, w in enumerate(words)
+             if w in {"--max-stored-job-bytes", "--max-job-bytes", "--job-retention-bytes"}}
+    assert len(flags) == 3, f"the job store's quotas must be set for the volume: {words}"
+    db = env_of(server).get("SWINGPLATE_DB", {}).get("value", "/var/lib/swingplate/jobs.sqlite")
+    (mount,) = [m for m in server["volumeMounts"] if m["mountPath"] == str(PurePosixPath(db).parent)]
+    (volume,) = [v for v in spec["volumes"] if v["name"] == mount["name"]]
+    size = quantity(volume["emptyDir"]["sizeLimit"])
+    # The quota counts stored messages; pages, indexes and the WAL take more.
+    assert flags["--max-stored-job-bytes"] * 1.25 <= size, "the volume would fill before the quota"
+    assert flags["--max-job-bytes"] <= flags["--max-stored-job-bytes"]
+    assert flags["--job-retention-bytes"] < flags["--max-stored-job-bytes"], \
+        "retention must free room before the total quota refuses new jobs"
+
+
 def test_service_is_headless_and_selects_the_servers(k8s):
     service = grpc_service(k8s)
     assert service["spec"].get("clusterIP") == "None", "headless (clients balance over the pods themselves)"

@@ -30,10 +30,11 @@ uint64_t PointSampleCap(const PointOptions& options) {
   return cap;
 }
 
-JobCost Total(uint64_t points, uint64_t samples, const PointOptions& options,
+JobCost Total(uint64_t points, uint64_t counted, uint64_t samples, const PointOptions& options,
               const v1::SubmitJobRequest& request) {
   JobCost cost;
   cost.points = points;
+  cost.counted = counted;
   cost.samples = samples;
   cost.bytes = SaturatingAdd(SaturatingMultiply(points, kPointOverheadBytes),
                              SaturatingMultiply(samples, SampleBytes(options)));
@@ -41,16 +42,24 @@ JobCost Total(uint64_t points, uint64_t samples, const PointOptions& options,
   return cost;
 }
 
+// "over 40 points", or "in the first 500 of 100000 points" for a partial sum.
+std::string Over(const JobCost& cost) {
+  if (cost.counted == cost.points) return "over " + std::to_string(cost.points) + " points";
+  return "in the first " + std::to_string(cost.counted) + " of " + std::to_string(cost.points) +
+         " points";
+}
+
 }  // namespace
 
 JobCost BoundJobCost(const v1::SubmitJobRequest& request, const SweepPlan& plan,
                      const PointOptions& options) {
   const uint64_t cap = PointSampleCap(options);
-  if (cap == 0) return Total(plan.size(), 0, options, request);
+  if (cap == 0) return Total(plan.size(), plan.size(), 0, options, request);
   // Point by point (the cap alone would refuse long sweeps of short runs),
   // until the sum is over the sample limit.
-  uint64_t samples = 0;
-  for (uint64_t i = 0; i < plan.size(); ++i) {
+  uint64_t samples = 0, counted = 0;
+  while (counted < plan.size()) {
+    const uint64_t i = counted++;
     Result<Scenario> scenario = convert::ResolveScenario(plan.PointScenario(i, nullptr));
     // Points were validated before; an unresolvable one counts at the cap.
     const uint64_t run =
@@ -59,15 +68,15 @@ JobCost BoundJobCost(const v1::SubmitJobRequest& request, const SweepPlan& plan,
     samples = SaturatingAdd(samples, std::min(cap, run));
     if (samples > options.limits.max_samples_per_call) break;
   }
-  return Total(plan.size(), samples, options, request);
+  return Total(plan.size(), counted, samples, options, request);
 }
 
 grpc::Status CheckJobCost(const JobCost& cost, const ServiceLimits& limits) {
   if (cost.samples > limits.max_samples_per_call) {
     return ResourceExhausted("max_samples_per_call",
                              "the job's histories may take up to " + std::to_string(cost.samples) +
-                                 " samples over " + std::to_string(cost.points) +
-                                 " points, limit " + std::to_string(limits.max_samples_per_call) +
+                                 " samples " + Over(cost) + ", limit " +
+                                 std::to_string(limits.max_samples_per_call) +
                                  "; set history.max_samples, fewer channels or fewer points");
   }
   if (cost.bytes > limits.max_job_bytes) {

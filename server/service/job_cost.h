@@ -31,8 +31,11 @@ namespace swingplate::service {
 
 struct JobCost {
   uint64_t points = 0;
-  uint64_t samples = 0;  // history samples of all points, at most
-  uint64_t bytes = 0;    // stored bytes (results, job and request), at most
+  // History samples of the first `counted` points, at most: all points, or
+  // fewer when the sum passed max_samples_per_call before the last.
+  uint64_t samples = 0;
+  uint64_t counted = 0;
+  uint64_t bytes = 0;  // stored bytes (results, job and request), at most
 };
 
 // The bound of `request`, whose plan and options were built from it. With a

@@ -83,8 +83,12 @@ std::unique_ptr<InProcessServer> ServerWith(void (*set)(service::ServiceLimits*)
 TEST(JobLimitsTest, HistoriesCountAgainstTheSampleLimitBeforeAnythingIsStored) {
   auto server = ServerWith([](service::ServiceLimits* l) { l->max_samples_per_call = 100'000; });
   v1::Job job;
-  // 40 x 5,001 samples: over the limit; refused, and no job is stored.
-  ExpectQuotaFailure(Submit(server->jobs(), HistoryJob("forty", 40), &job), "max_samples_per_call");
+  // 40 x 5,001 samples: over the limit (by point 20 already); refused, and
+  // no job is stored.
+  const grpc::Status refused = Submit(server->jobs(), HistoryJob("forty", 40), &job);
+  ExpectQuotaFailure(refused, "max_samples_per_call");
+  EXPECT_NE(refused.error_message().find("samples in the first 20 of 40 points"), std::string::npos)
+      << refused.error_message();
   EXPECT_EQ(JobCount(server->jobs()), 0u);
 
   // 40 x at most 1,000 samples fits; the histories stored are within the bound.

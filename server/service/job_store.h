@@ -8,6 +8,11 @@
 // arrival index (0, 1, 2, ... in the order the results were stored; WatchJob
 // resumes by arrival index).
 //
+// A stored message that does not parse fails only its own job: the calls that
+// read it answer DATA_LOSS naming the job (and the point), ListJobs lists such
+// a job from its columns with the problem as its error, and UnfinishedJobs
+// skips it.
+//
 // Thread safety: implementations must allow calls from any thread.
 #pragma once
 
@@ -31,6 +36,13 @@ struct StoredJob {
 struct StoredResult {
   uint64_t arrival = 0;
   v1::PointResult result;
+};
+
+// A terminal job as retention sees it.
+struct FinishedJobInfo {
+  std::string job_id;
+  double finished_unix_s = 0;
+  uint64_t bytes = 0;  // as JobBytes()
 };
 
 struct JobPage {
@@ -82,6 +94,12 @@ class JobStore {
   // of all jobs: what the storage quotas count (service_limits.h).
   virtual Result<uint64_t> JobBytes(std::string_view job_id) = 0;
   virtual Result<uint64_t> TotalBytes() = 0;
+
+  // Terminal jobs whose record can be read, the earliest finished first.
+  virtual Result<std::vector<FinishedJobInfo>> FinishedJobs() = 0;
+  // Removes a terminal job and its results in one transaction; false (nothing
+  // removed) when there is no such job or it is not terminal.
+  virtual Result<bool> DeleteFinishedJob(std::string_view job_id) = 0;
 };
 
 }  // namespace swingplate::service

@@ -6,6 +6,7 @@ add_library(swingplate_service STATIC
   column_batch.cc
   cpu_budget.cc
   evaluate_call.cc
+  evaluate_cost.cc
   file_lock.cc
   health_service.cc
   history_layout.cc

@@ -15,6 +15,7 @@
 #include "convert/scenario_conversion.h"
 #include "service/call_guard.h"
 #include "service/call_log.h"
+#include "service/evaluate_cost.h"
 #include "service/rpc_errors.h"
 #include "service/scenario_run.h"
 #include "service/task_window.h"
@@ -25,11 +26,12 @@ namespace {
 constexpr double kDefaultRelativeStep = 1e-4;
 
 // One derivative: runs `plus` and `minus` (indices into the run list) were
-// made with the parameter at plus_value and minus_value.
+// made with the parameter at plus_value and minus_value. The names are
+// indices into the request's lists (a plan may have many entries).
 struct DerivativePlan {
   size_t scenario = 0;
-  std::string output;     // as requested
-  std::string parameter;  // as requested
+  int output = 0;     // sensitivity.outputs[output]
+  int parameter = 0;  // sensitivity.parameters[parameter]
   size_t plus = 0, minus = 0;
   double plus_value = 0, minus_value = 0;
 };
@@ -107,6 +109,8 @@ class EvaluateReactor final : public grpc::ServerUnaryReactor {
   }
 
   grpc::Status Plan() {
+    // Cost before work: counts and lengths only.
+    if (grpc::Status s = CheckEvaluateCost(request_, env_.limits); !s.ok()) return s;
     const int n = request_.scenarios_size();
     Violations violations;
     if (n == 0) violations.Add("scenarios", "at least one scenario is required");
@@ -148,15 +152,7 @@ class EvaluateReactor final : public grpc::ServerUnaryReactor {
                                                             : value.status().rule());
       }
     }
-    const uint64_t runs_per_scenario = 1 + 2 * static_cast<uint64_t>(paths.size());
     if (!violations.empty()) return violations.ToStatus();
-    if (static_cast<uint64_t>(n) * runs_per_scenario > env_.limits.max_scenarios_per_evaluate) {
-      return ResourceExhausted(
-          "max_scenarios_per_evaluate",
-          std::to_string(n) + " scenarios x " + std::to_string(runs_per_scenario) +
-              " runs each (1 + 2 per sensitivity parameter) exceed the limit of " +
-              std::to_string(env_.limits.max_scenarios_per_evaluate) + " runs per call");
-    }
 
     for (int i = 0; i < n; ++i) {
       const std::string where = "scenarios[" + std::to_string(i) + "]";
@@ -172,8 +168,8 @@ class EvaluateReactor final : public grpc::ServerUnaryReactor {
       base_runs_.push_back(base);
       runs_.push_back({std::move(scenario).value(), message.label(), {}});
       for (size_t p = 0; p < paths.size(); ++p) {
-        PlanDerivatives(i, message, base, paths[p], sens.parameters(static_cast<int>(p)),
-                        relative_step, &violations);
+        PlanDerivatives(i, message, base, paths[p], static_cast<int>(p), relative_step,
+                        &violations);
       }
     }
     return violations.ToStatus();
@@ -181,7 +177,7 @@ class EvaluateReactor final : public grpc::ServerUnaryReactor {
 
   // Adds the perturbed runs of one parameter of scenario i and one plan per output.
   void PlanDerivatives(int i, const v1::Scenario& message, size_t base, const std::string& path,
-                       const std::string& requested, double relative_step, Violations* violations) {
+                       int parameter, double relative_step, Violations* violations) {
     const std::string field = "scenarios[" + std::to_string(i) + "]." + path;
     Result<double> value = convert::GetScenarioNumber(message, path);
     if (!value.ok()) {
@@ -208,8 +204,8 @@ class EvaluateReactor final : public grpc::ServerUnaryReactor {
     for (int o = 0; o < request_.sensitivity().outputs_size(); ++o) {
       DerivativePlan d;
       d.scenario = static_cast<size_t>(i);
-      d.output = request_.sensitivity().outputs(o);
-      d.parameter = requested;
+      d.output = o;
+      d.parameter = parameter;
       d.plus = plus.value_or(base);
       d.plus_value = plus ? v + h : v;
       d.minus = minus.value_or(base);
@@ -247,8 +243,8 @@ class EvaluateReactor final : public grpc::ServerUnaryReactor {
     }
     for (const DerivativePlan& d : derivatives_) {
       v1::Sensitivity* s = results[d.scenario]->add_sensitivities();
-      s->set_output(d.output);
-      s->set_parameter(d.parameter);
+      s->set_output(request_.sensitivity().outputs(d.output));
+      s->set_parameter(request_.sensitivity().parameters(d.parameter));
       s->set_derivative(derivatives[d.scenario][next[d.scenario]++]);
     }
     const uint64_t bytes = response_->ByteSizeLong();
@@ -266,8 +262,9 @@ class EvaluateReactor final : public grpc::ServerUnaryReactor {
     const v1::Summary& minus = runs_[d.minus].summary;
     constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
     if (plus.status() != v1::RUN_STATUS_OK || minus.status() != v1::RUN_STATUS_OK) return kNaN;
-    Result<double> up = convert::GetSummaryNumber(plus, d.output, "output");
-    Result<double> down = convert::GetSummaryNumber(minus, d.output, "output");
+    const std::string& output = request_.sensitivity().outputs(d.output);
+    Result<double> up = convert::GetSummaryNumber(plus, output, "output");
+    Result<double> down = convert::GetSummaryNumber(minus, output, "output");
     if (!up.ok() || !down.ok()) return kNaN;
     return (*up - *down) / (d.plus_value - d.minus_value);
   }

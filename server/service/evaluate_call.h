@@ -7,6 +7,9 @@
 // is used instead. A derivative is NaN when a run it needs did not end with
 // RUN_STATUS_OK (no silently wrong numbers).
 //
+// Cost before work: the runs and the response size are bounded from the
+// request's counts before anything is resolved or run (evaluate_cost.h).
+//
 // Thread safety: StartEvaluate() is called from the gRPC handler; the call's
 // state is shared by its worker tasks under the rules of task_window.h.
 #pragma once

@@ -10,7 +10,7 @@
 # shared with client/dashboard.
 add_library(swingplate_connection STATIC channel_factory.cc rpc_error.cc)
 target_include_directories(swingplate_connection PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(swingplate_connection PUBLIC swingplate_proto gRPC::grpc++)
+target_link_libraries(swingplate_connection PUBLIC swingplate_proto swingplate_text gRPC::grpc++)
 target_compile_options(swingplate_connection PRIVATE ${SWINGPLATE_WARNINGS})
 
 add_library(swingplate_cli STATIC

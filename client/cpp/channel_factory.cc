@@ -6,14 +6,21 @@
 #include <limits>
 #include <sstream>
 
+#include "text/pem.h"
+
 namespace swingplate::cli {
 namespace {
 
-CliResult<std::string> ReadPem(const std::string& path, const char* what) {
+// The file's text, when it holds a PEM block whose label ends with `label`
+// (gRPC would otherwise report a bad file only as a channel that never connects).
+CliResult<std::string> ReadPem(const std::string& path, const char* what, const char* label) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return InputError(std::string("cannot read the ") + what + " file '" + path + "'");
   std::ostringstream text;
   text << in.rdbuf();
+  if (!HasPemBlock(text.str(), label)) {
+    return InputError(std::string("the ") + what + " file '" + path + "' holds no PEM " + label);
+  }
   return text.str();
 }
 
@@ -67,7 +74,7 @@ CliResult<std::shared_ptr<grpc::Channel>> CreateChannel(const ConnectionOptions&
   if (tls) {
     grpc::SslCredentialsOptions ssl;
     if (!options.ca_cert_file.empty()) {
-      auto roots = ReadPem(options.ca_cert_file, "CA certificate");
+      auto roots = ReadPem(options.ca_cert_file, "CA certificate", "CERTIFICATE");
       if (!roots.ok()) return roots.error();
       ssl.pem_root_certs = *roots;
     }
@@ -75,9 +82,9 @@ CliResult<std::shared_ptr<grpc::Channel>> CreateChannel(const ConnectionOptions&
       return UsageError("--cert and --key must be given together");
     }
     if (!options.cert_file.empty()) {
-      auto cert = ReadPem(options.cert_file, "client certificate");
+      auto cert = ReadPem(options.cert_file, "client certificate", "CERTIFICATE");
       if (!cert.ok()) return cert.error();
-      auto key = ReadPem(options.key_file, "client key");
+      auto key = ReadPem(options.key_file, "client key", "PRIVATE KEY");
       if (!key.ok()) return key.error();
       ssl.pem_cert_chain = *cert;
       ssl.pem_private_key = *key;

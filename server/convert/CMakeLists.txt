@@ -12,6 +12,6 @@ add_library(swingplate_convert STATIC
   summary_conversion.cc
 )
 target_include_directories(swingplate_convert PUBLIC ${PROJECT_SOURCE_DIR}/server)
-target_link_libraries(swingplate_convert PUBLIC swingplate_solver swingplate_proto)
+target_link_libraries(swingplate_convert PUBLIC swingplate_solver swingplate_proto swingplate_text)
 target_compile_options(swingplate_convert PRIVATE ${SWINGPLATE_WARNINGS})
 target_compile_definitions(swingplate_convert PRIVATE SWINGPLATE_VERSION="${PROJECT_VERSION}")

@@ -5,6 +5,7 @@
 
 #include "convert/field_reflection.h"
 #include "convert/scenario_conversion.h"
+#include "text/excerpt.h"
 
 namespace swingplate::convert {
 namespace {
@@ -207,8 +208,8 @@ Result<double> GetSummaryNumber(const v1::Summary& summary, std::string_view pat
     const FieldDescriptor* field = current->GetDescriptor()->FindFieldByName(segments[i]);
     if (field == nullptr) {
       return Status::InvalidArgument(name, "unknown summary field " + quoted + ": " +
-                                               current->GetDescriptor()->name() +
-                                               " has no field \"" + segments[i] + "\"");
+                                               current->GetDescriptor()->name() + " has no field " +
+                                               Excerpt(segments[i]));
     }
     const auto& r = *current->GetReflection();
     if (field->is_repeated()) {
@@ -226,9 +227,9 @@ Result<double> GetSummaryNumber(const v1::Summary& summary, std::string_view pat
         if (!IsNumericField(*field) || !element_last)
           return Status::InvalidArgument(name, quoted + " is not a numeric field");
         if (index < 0 || index >= size) {
-          return Status::InvalidArgument(
-              name,
-              quoted + ": index \"" + key + "\" out of range (size " + std::to_string(size) + ")");
+          return Status::InvalidArgument(name, quoted + ": index " + Excerpt(key) +
+                                                   " out of range (size " + std::to_string(size) +
+                                                   ")");
         }
         return ReadRepeatedNumber(*current, *field, index);
       }
@@ -242,8 +243,8 @@ Result<double> GetSummaryNumber(const v1::Summary& summary, std::string_view pat
       if (element == nullptr && index >= 0 && index < size)
         element = &r.GetRepeatedMessage(*current, field, index);
       if (element == nullptr) {
-        return Status::InvalidArgument(
-            name, quoted + ": this summary has no element \"" + key + "\" in " + segments[i - 1]);
+        return Status::InvalidArgument(name, quoted + ": this summary has no element " +
+                                                 Excerpt(key) + " in " + segments[i - 1]);
       }
       if (element_last)
         return Status::InvalidArgument(name, quoted + " names a message, not a number");

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "text/excerpt.h"
+
 namespace swingplate::convert {
 
 using google::protobuf::Descriptor;
@@ -25,14 +27,7 @@ bool IsNumericField(const FieldDescriptor& field) {
   }
 }
 
-std::string Quoted(std::string_view text) {
-  std::string q;
-  q.reserve(text.size() + 2);
-  q += '"';
-  q.append(text);
-  q += '"';
-  return q;
-}
+std::string Quoted(std::string_view text) { return Excerpt(text); }
 
 Result<FieldChain> ResolveNumericPath(const Descriptor& type, std::string_view path,
                                       std::string_view field_name_for_errors) {
@@ -52,10 +47,11 @@ Result<FieldChain> ResolveNumericPath(const Descriptor& type, std::string_view p
     const FieldDescriptor* field = current->FindFieldByName(segment);
     if (field == nullptr) {
       return Status::InvalidArgument(name, "unknown field " + quoted + ": " + current->name() +
-                                               " has no field \"" + segment + "\"");
+                                               " has no field " + Excerpt(segment));
     }
     if (field->is_repeated()) {
-      return Status::InvalidArgument(name, quoted + ": \"" + segment + "\" is a repeated field");
+      return Status::InvalidArgument(name,
+                                     quoted + ": " + Excerpt(segment) + " is a repeated field");
     }
     chain.push_back(field);
     if (dot == std::string_view::npos) break;

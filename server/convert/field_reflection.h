@@ -27,7 +27,7 @@ bool IsNumericField(const google::protobuf::FieldDescriptor& field);
 
 // "\"text\"" for error messages. (Built by appending: g++ 12 reports a false
 // -Wrestrict for `"\"" + std::string(...)`.)
-std::string Quoted(std::string_view text);
+std::string Quoted(std::string_view text);  // = Excerpt(): quoted, escaped, cut at 64 bytes
 
 // Resolves `path` in `type`. InvalidArgument(field_name_for_errors, rule) when a
 // segment is unknown, repeated, or the leaf is not a numeric scalar.

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "solver/channels.h"
+#include "text/excerpt.h"
 
 namespace swingplate::service {
 
@@ -36,9 +37,9 @@ HistoryLayout ParseHistoryOptions(const v1::HistoryOptions& options, std::string
     const std::string field = JoinFieldPath(prefix, "channels[" + std::to_string(i) + "]");
     const std::optional<int> channel = FindChannel(name);
     if (!channel) {
-      violations->Add(field, "unknown channel \"" + name + "\" (see ModelInfo.channels)");
+      violations->Add(field, "unknown channel " + Excerpt(name) + " (see ModelInfo.channels)");
     } else if (seen[static_cast<size_t>(*channel)]) {
-      violations->Add(field, "channel \"" + name + "\" is selected twice");
+      violations->Add(field, "channel " + Excerpt(name) + " is selected twice");
     } else {
       seen[static_cast<size_t>(*channel)] = true;
       layout.channels.push_back(*channel);

@@ -17,6 +17,7 @@
 #include "service/sweep_plan.h"
 #include "service/task_window.h"
 #include "solver/work_bound.h"
+#include "text/excerpt.h"
 
 namespace swingplate::service {
 namespace {
@@ -390,7 +391,7 @@ grpc::Status JobManager::Cancel(const std::string& job_id, v1::Job* out) {
   Result<std::optional<StoredJob>> stored = store_->GetJob(job_id);
   if (!stored.ok()) return FromStore(stored.status());
   if (!stored->has_value())
-    return grpc::Status(grpc::StatusCode::NOT_FOUND, "job_id: no job " + job_id);
+    return grpc::Status(grpc::StatusCode::NOT_FOUND, "job_id: no job " + Excerpt(job_id));
   v1::Job job = (*stored)->job;
   if (!IsTerminal(job.state())) {
     job.set_state(v1::JOB_STATE_CANCELLED);

@@ -9,6 +9,7 @@
 #include "service/call_log.h"
 #include "service/rpc_errors.h"
 #include "service/stream_outlet.h"
+#include "text/excerpt.h"
 
 namespace swingplate::service {
 namespace {
@@ -21,7 +22,7 @@ constexpr uint64_t kPageOverheadBytes = 64 << 10;
 constexpr size_t kWatchReadAhead = 64;
 
 grpc::Status NotFound(const std::string& job_id) {
-  return grpc::Status(grpc::StatusCode::NOT_FOUND, "job_id: no job \"" + job_id + "\"");
+  return grpc::Status(grpc::StatusCode::NOT_FOUND, "job_id: no job " + Excerpt(job_id));
 }
 
 // Reads the job or answers NOT_FOUND / the store's error.
@@ -199,6 +200,10 @@ grpc::ServerUnaryReactor* JobServiceImpl::ListJobs(grpc::CallbackServerContext* 
     const uint32_t page_size =
         request->page_size() == 0 ? kDefaultListPageSize : request->page_size();
     if (page_size > kMaxListPageSize) return InvalidArgument("page_size", "must be <= 1000");
+    if (!v1::JobState_IsValid(request->state())) {
+      return InvalidArgument("state", "unknown JobState value " + std::to_string(request->state()) +
+                                          " (0 = any state)");
+    }
     Result<JobPage> page =
         manager_->store()->ListJobs(request->state(), page_size, request->page_token());
     if (!page.ok()) return ToGrpcStatus(page.status(), "");

@@ -54,6 +54,7 @@ grpc::Status Violations::ToStatus() const {
   if (list_.size() > 1) message += " (and " + std::to_string(list_.size() - 1) + " more)";
   google::rpc::BadRequest bad_request;
   for (const FieldViolation& v : list_) {
+    if (static_cast<size_t>(bad_request.field_violations_size()) == kMaxReportedViolations) break;
     auto* fv = bad_request.add_field_violations();
     fv->set_field(v.field);
     fv->set_description(v.description);

@@ -19,6 +19,8 @@
 
 namespace swingplate::service {
 
+inline constexpr size_t kMaxReportedViolations = 16;
+
 struct FieldViolation {
   std::string field;        // full request path, e.g. "sweep.axes[0].field"
   std::string description;  // the rule, e.g. "must be > 0"
@@ -36,7 +38,10 @@ class Violations {
   size_t size() const { return list_.size(); }
   const std::vector<FieldViolation>& list() const { return list_; }
   // INVALID_ARGUMENT; the message is "field: rule" of the first violation,
-  // followed by "(and N more)" when there are several.
+  // followed by "(and N more)" when there are several. The BadRequest detail
+  // lists the first kMaxReportedViolations: details travel in a trailer, and
+  // one over the client's metadata limit would hide the real code behind
+  // "metadata size exceeds limit".
   grpc::Status ToStatus() const;
 
  private:

@@ -11,6 +11,7 @@
 #include "service/parse_failure_interceptor.h"
 #include "service/reflection_service.h"
 #include "service/simulation_service.h"
+#include "text/pem.h"
 
 namespace swingplate::service {
 namespace {
@@ -23,6 +24,14 @@ Result<std::string> ReadFile(const std::string& path, const char* what) {
   return out.str();
 }
 
+// gRPC alone reports a file without a certificate or key as "cannot listen".
+Status CheckPem(const std::string& text, std::string_view label, const std::string& path,
+                const char* field) {
+  if (HasPemBlock(text, label)) return Status::Ok();
+  return Status::InvalidArgument(field, path + " holds no PEM " + std::string(label) +
+                                            " (-----BEGIN " + std::string(label) + "-----)");
+}
+
 Result<std::shared_ptr<grpc::ServerCredentials>> Credentials(const ServerOptions& options) {
   if (options.tls_cert_file.empty() != options.tls_key_file.empty()) {
     return Status::InvalidArgument("tls", "--tls-cert and --tls-key go together");
@@ -32,6 +41,10 @@ Result<std::shared_ptr<grpc::ServerCredentials>> Credentials(const ServerOptions
   if (!cert.ok()) return cert.status();
   Result<std::string> key = ReadFile(options.tls_key_file, "tls_key");
   if (!key.ok()) return key.status();
+  if (Status s = CheckPem(*cert, "CERTIFICATE", options.tls_cert_file, "tls_cert"); !s.ok()) {
+    return s;
+  }
+  if (Status s = CheckPem(*key, "PRIVATE KEY", options.tls_key_file, "tls_key"); !s.ok()) return s;
   grpc::SslServerCredentialsOptions ssl;
   ssl.pem_key_cert_pairs.push_back({*key, *cert});
   return grpc::SslServerCredentials(ssl);
@@ -101,7 +114,12 @@ Result<std::unique_ptr<SwingplateServer>> SwingplateServer::Start(const ServerOp
     s->pool_->Stop();
     s->control_->Stop();
     s->writer_->Stop();
-    return Status::FailedPrecondition("cannot listen on " + options.listen);
+    std::string why = "cannot listen on " + options.listen;
+    if (!options.tls_cert_file.empty()) {
+      why += " (or gRPC refused the TLS pair: is " + options.tls_key_file +
+             " the private key of the certificate in " + options.tls_cert_file + "?)";
+    }
+    return Status::FailedPrecondition(why);
   }
   if (Status resumed = s->jobs_->ResumeUnfinished(); !resumed.ok()) {
     Log(LogLevel::kError, "jobs not resumed", {{"error", resumed.message()}});

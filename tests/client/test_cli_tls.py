@@ -45,6 +45,16 @@ def test_cli_refuses_unverified_or_plain_connections(tls_server):
     assert "cannot read the CA certificate file" in missing.stderr
 
 
+def test_cli_names_a_tls_file_that_holds_no_pem(tls_server, tmp_path):
+    server, cert = tls_server
+    garbage = tmp_path / "garbage.pem"
+    garbage.write_text("not a certificate\n")
+    bad_ca = run_cli("--ca-cert", garbage, "health", target=server.target, check=3)
+    assert f"the CA certificate file '{garbage}' holds no PEM CERTIFICATE" in bad_ca.stderr
+    bad_key = run_cli("--ca-cert", cert, "--cert", cert, "--key", garbage, "health", target=server.target, check=3)
+    assert f"the client key file '{garbage}' holds no PEM PRIVATE KEY" in bad_key.stderr
+
+
 def test_python_client_over_tls(tls_server):
     server, cert = tls_server
     with swingplate.Client(server.target, root_certificates=cert.read_bytes(), server_name=NAME) as client:

@@ -20,7 +20,8 @@ foreach(test
     job_limits_test
     health_reflection_test
     call_guard_test
-    evaluate_cost_test)
+    evaluate_cost_test
+    bounded_errors_test)
   add_executable(service_${test} ${test}.cc)
   target_link_libraries(service_${test} PRIVATE swingplate_service_test_support GTest::gtest_main)
   target_compile_options(service_${test} PRIVATE ${SWINGPLATE_WARNINGS})

@@ -1,6 +1,7 @@
 # The gRPC service layer: handlers, worker pool, streaming, sweeps, jobs and
 # their SQLite store. Depends on the converter (proto <-> solver) and the solver.
 add_library(swingplate_service STATIC
+  axis_spacing.cc
   call_guard.cc
   call_log.cc
   column_batch.cc

@@ -1,43 +1,62 @@
 #include "service/sweep_plan.h"
 
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "convert/field_paths.h"
 #include "convert/scenario_conversion.h"
+#include "service/axis_spacing.h"
 
 namespace swingplate::service {
 namespace {
+
+constexpr uint64_t kMaxPoints = std::numeric_limits<uint64_t>::max();
 
 std::string Indexed(std::string_view base, std::string_view name, size_t i) {
   return JoinFieldPath(base, std::string(name) + "[" + std::to_string(i) + "]");
 }
 
-// Spacing values; violations under `field` ("sweep.axes[0].linear").
-std::vector<double> Spaced(const v1::Spacing& spacing, bool log, const std::string& field,
-                           Violations* violations) {
-  std::vector<double> values;
-  const double start = spacing.start(), stop = spacing.stop();
-  if (spacing.count() < 1) {
-    violations->Add(field + ".count", "must be >= 1");
-    return values;
+std::string Rule(const Status& s) { return s.rule().empty() ? s.message() : s.rule(); }
+
+// a * b, or kMaxPoints when it would not fit.
+uint64_t SaturatingProduct(uint64_t a, uint64_t b) {
+  if (a != 0 && b > kMaxPoints / a) return kMaxPoints;
+  return a * b;
+}
+
+// Checks a spacing's bounds (violations under `field`, "sweep.axes[0].linear").
+void CheckSpacing(const v1::Spacing& spacing, bool log, const std::string& field,
+                  Violations* violations) {
+  if (spacing.count() < 1) violations->Add(field + ".count", "must be >= 1");
+  if (!std::isfinite(spacing.start())) {
+    violations->Add(field + ".start", "must be a finite number");
   }
-  if (!std::isfinite(start)) violations->Add(field + ".start", "must be a finite number");
-  if (!std::isfinite(stop)) violations->Add(field + ".stop", "must be a finite number");
-  if (log && !(start > 0)) violations->Add(field + ".start", "must be > 0 for log spacing");
-  if (log && !(stop > 0)) violations->Add(field + ".stop", "must be > 0 for log spacing");
-  if (!violations->empty()) return values;
-  const uint32_t n = spacing.count();
-  values.reserve(n);
-  for (uint32_t j = 0; j < n; ++j) {
-    const double f = n == 1 ? 0.0 : static_cast<double>(j) / static_cast<double>(n - 1);
-    values.push_back(log ? start * std::pow(stop / start, f) : start + f * (stop - start));
+  if (!std::isfinite(spacing.stop())) violations->Add(field + ".stop", "must be a finite number");
+  if (log && !(spacing.start() > 0)) {
+    violations->Add(field + ".start", "must be > 0 for log spacing");
   }
-  if (n > 1) values.back() = stop;  // inclusive, exactly
-  return values;
+  if (log && !(spacing.stop() > 0)) violations->Add(field + ".stop", "must be > 0 for log spacing");
+}
+
+// "sweep.axes[0].linear.count 4294967295" / "sweep.axes[1].list 3 values".
+std::string SizeSource(const v1::Axis& axis, const std::string& where) {
+  switch (axis.values_case()) {
+    case v1::Axis::kLinear:
+      return where + ".linear.count " + std::to_string(axis.linear().count());
+    case v1::Axis::kLog:
+      return where + ".log.count " + std::to_string(axis.log().count());
+    default:
+      return where + ".list " + std::to_string(axis.list().values_size()) + " values";
+  }
 }
 
 }  // namespace
+
+double SweepPlan::Axis::Value(uint64_t j) const {
+  if (!spaced) return list[static_cast<size_t>(j)];
+  return log ? LogSpacingValue(start, stop, size, j) : LinearSpacingValue(start, stop, size, j);
+}
 
 grpc::Status SweepPlan::Build(const v1::SweepSpec& spec, std::string_view prefix,
                               const ServiceLimits& limits, SweepPlan* plan) {
@@ -51,13 +70,14 @@ grpc::Status SweepPlan::Build(const v1::SweepSpec& spec, std::string_view prefix
       violations.Add(JoinFieldPath(prefix, "scenarios"), "an explicit list excludes axes");
     }
     if (static_cast<uint64_t>(spec.scenarios_size()) > limits.max_sweep_points) {
-      return ResourceExhausted("max_sweep_points", std::to_string(spec.scenarios_size()) +
+      return ResourceExhausted("max_sweep_points", JoinFieldPath(prefix, "scenarios") + " has " +
+                                                       std::to_string(spec.scenarios_size()) +
                                                        " points, limit " +
                                                        std::to_string(limits.max_sweep_points));
     }
+    if (!violations.empty()) return violations.ToStatus();
     p.explicit_.assign(spec.scenarios().begin(), spec.scenarios().end());
     p.size_ = p.explicit_.size();
-    if (!violations.empty()) return violations.ToStatus();
     *plan = std::move(p);
     return grpc::Status::OK;
   }
@@ -68,88 +88,99 @@ grpc::Status SweepPlan::Build(const v1::SweepSpec& spec, std::string_view prefix
   }
 
   for (int a = 0; a < spec.axes_size(); ++a) {
-    const v1::Axis& axis = spec.axes(a);
-    const std::string where = Indexed(prefix, "axes", static_cast<size_t>(a));
-    Result<std::string> path = convert::CanonicalScenarioPath(axis.field(), where + ".field");
-    Axis out;
-    if (!path.ok()) {
-      violations.Add(where + ".field",
-                     path.status().rule().empty() ? path.status().message() : path.status().rule());
-    } else {
-      out.field = *path;
-      for (size_t b = 0; b < p.axes_.size(); ++b) {
-        if (p.axes_[b].field == out.field) {
-          violations.Add(where + ".field",
-                         "repeats " + Indexed(prefix, "axes", b) + " (" + out.field + ")");
-        }
-      }
-    }
-    switch (axis.values_case()) {
-      case v1::Axis::kList:
-        out.values.assign(axis.list().values().begin(), axis.list().values().end());
-        if (out.values.empty()) violations.Add(where + ".list.values", "must not be empty");
-        for (size_t j = 0; j < out.values.size(); ++j) {
-          if (!std::isfinite(out.values[j])) {
-            violations.Add(Indexed(where + ".list", "values", j), "must be a finite number");
-          }
-        }
-        break;
-      case v1::Axis::kLinear:
-        out.values = Spaced(axis.linear(), false, where + ".linear", &violations);
-        break;
-      case v1::Axis::kLog:
-        out.values = Spaced(axis.log(), true, where + ".log", &violations);
-        break;
-      case v1::Axis::VALUES_NOT_SET:
-        violations.Add(where, "needs values: list, linear or log");
-        break;
-    }
-    // Each value must be settable (integer fields take integral values only).
-    if (path.ok()) {
-      for (size_t j = 0; j < out.values.size(); ++j) {
-        v1::Scenario probe = p.base_;
-        Status s = convert::SetScenarioNumber(&probe, out.field, out.values[j], where + ".field");
-        if (!s.ok()) {
-          violations.Add(where, "value " + FormatNumber(out.values[j]) + ": " +
-                                    (s.rule().empty() ? s.message() : s.rule()));
-          break;
-        }
-      }
-    }
-    p.fields_.push_back(out.field);
-    p.axes_.push_back(std::move(out));
+    p.axes_.push_back(p.ParseAxis(spec.axes(a), static_cast<size_t>(a), &violations));
+    p.fields_.push_back(p.axes_.back().field);
   }
   if (!violations.empty()) return violations.ToStatus();
 
-  if (p.zip_) {
-    const size_t n = p.axes_.front().values.size();
-    for (size_t a = 1; a < p.axes_.size(); ++a) {
-      if (p.axes_[a].values.size() != n) {
-        violations.Add(Indexed(prefix, "axes", a),
-                       "has " + std::to_string(p.axes_[a].values.size()) + " values but " +
-                           Indexed(prefix, "axes", 0) + " has " + std::to_string(n) +
-                           " (COMBINATION_ZIP needs equal lengths)");
-      }
+  // The size before anything per point: saturating, so no count overflows it.
+  uint64_t total = p.zip_ ? p.axes_.front().size : 1;
+  std::string sources;
+  for (size_t a = 0; a < p.axes_.size(); ++a) {
+    const uint64_t n = p.axes_[a].size;
+    const std::string where = Indexed(prefix, "axes", a);
+    if (p.zip_ && n != total) {
+      violations.Add(where, "has " + std::to_string(n) + " values but " +
+                                Indexed(prefix, "axes", 0) + " has " + std::to_string(total) +
+                                " (COMBINATION_ZIP needs equal lengths)");
     }
-    if (!violations.empty()) return violations.ToStatus();
-    p.size_ = n;
-  } else {
-    // Stops multiplying once over the limit (so the product cannot overflow).
-    uint64_t total = 1;
-    for (const Axis& axis : p.axes_) {
-      total *= axis.values.size();
-      if (total > limits.max_sweep_points) break;
-    }
-    p.size_ = total;
+    if (!p.zip_) total = SaturatingProduct(total, n);
+    sources += (a == 0   ? ""
+                : p.zip_ ? ", "
+                         : " x ") +
+               SizeSource(spec.axes(static_cast<int>(a)), where);
   }
-  if (p.size_ > limits.max_sweep_points) {
-    return ResourceExhausted("max_sweep_points", "the sweep has " +
-                                                     std::string(p.zip_ ? "" : "at least ") +
-                                                     std::to_string(p.size_) + " points, limit " +
+  if (!violations.empty()) return violations.ToStatus();
+  if (total > limits.max_sweep_points) {
+    const std::string count =
+        total == kMaxPoints ? "more than " + std::to_string(kMaxPoints - 1) : std::to_string(total);
+    return ResourceExhausted("max_sweep_points", "the sweep has " + count + " points (" + sources +
+                                                     "), limit " +
                                                      std::to_string(limits.max_sweep_points));
   }
+  p.size_ = total;
   *plan = std::move(p);
   return grpc::Status::OK;
+}
+
+SweepPlan::Axis SweepPlan::ParseAxis(const v1::Axis& axis, size_t a, Violations* violations) const {
+  const std::string where = Indexed(prefix_, "axes", a);
+  const size_t violations_before = violations->size();
+  Axis out;
+  Result<std::string> path = convert::CanonicalScenarioPath(axis.field(), where + ".field");
+  if (!path.ok()) {
+    violations->Add(where + ".field", Rule(path.status()));
+  } else {
+    out.field = *path;
+    for (size_t b = 0; b < axes_.size(); ++b) {
+      if (axes_[b].field == out.field) {
+        violations->Add(where + ".field",
+                        "repeats " + Indexed(prefix_, "axes", b) + " (" + out.field + ")");
+      }
+    }
+  }
+  // Values checked here: every list value, a spacing's ends (the values between
+  // are checked point by point in ValidatePoints).
+  std::vector<double> checked;
+  switch (axis.values_case()) {
+    case v1::Axis::kList:
+      out.list.assign(axis.list().values().begin(), axis.list().values().end());
+      out.size = out.list.size();
+      if (out.list.empty()) violations->Add(where + ".list.values", "must not be empty");
+      for (size_t j = 0; j < out.list.size(); ++j) {
+        if (!std::isfinite(out.list[j])) {
+          violations->Add(Indexed(where + ".list", "values", j), "must be a finite number");
+        }
+      }
+      checked = out.list;
+      break;
+    case v1::Axis::kLinear:
+    case v1::Axis::kLog: {
+      out.log = axis.has_log();
+      const v1::Spacing& s = out.log ? axis.log() : axis.linear();
+      CheckSpacing(s, out.log, where + (out.log ? ".log" : ".linear"), violations);
+      out.spaced = true;
+      out.start = s.start();
+      out.stop = s.stop();
+      out.size = s.count();
+      checked = {s.start(), s.stop()};
+      break;
+    }
+    case v1::Axis::VALUES_NOT_SET:
+      violations->Add(where, "needs values: list, linear or log");
+      break;
+  }
+  if (path.ok() && violations->size() == violations_before) {
+    v1::Scenario probe;  // settable (integer fields take integral values only)
+    for (double value : checked) {
+      Status s = convert::SetScenarioNumber(&probe, out.field, value, where + ".field");
+      if (!s.ok()) {
+        violations->Add(where, "value " + FormatNumber(value) + ": " + Rule(s));
+        break;
+      }
+    }
+  }
+  return out;
 }
 
 SweepPlan SweepPlan::Single(const v1::Scenario& scenario, std::string_view prefix) {
@@ -161,42 +192,50 @@ SweepPlan SweepPlan::Single(const v1::Scenario& scenario, std::string_view prefi
   return p;
 }
 
-v1::Scenario SweepPlan::PointScenario(uint64_t index,
-                                      std::vector<v1::AxisValue>* parameters) const {
+uint64_t SweepPlan::Pick(size_t a, uint64_t index) const {
+  if (zip_) return index;
+  for (size_t b = axes_.size(); --b > a;) index /= axes_[b].size;  // later axes vary faster
+  return index % axes_[a].size;
+}
+
+Status SweepPlan::MakePoint(uint64_t index, v1::Scenario* scenario,
+                            std::vector<v1::AxisValue>* parameters) const {
   if (parameters != nullptr) parameters->clear();
-  if (!explicit_.empty()) return explicit_.at(static_cast<size_t>(index));
-  v1::Scenario scenario = base_;
-  std::vector<size_t> picks(axes_.size());
-  if (zip_) {
-    for (size_t a = 0; a < axes_.size(); ++a) picks[a] = static_cast<size_t>(index);
-  } else {
-    uint64_t rest = index;
-    for (size_t a = axes_.size(); a-- > 0;) {
-      const uint64_t n = axes_[a].values.size();
-      picks[a] = static_cast<size_t>(rest % n);
-      rest /= n;
-    }
+  if (!explicit_.empty()) {
+    *scenario = explicit_.at(static_cast<size_t>(index));
+    return Status::Ok();
   }
+  *scenario = base_;
   for (size_t a = 0; a < axes_.size(); ++a) {
-    const double value = axes_[a].values[picks[a]];
-    // Checked in Build(): every axis value is settable.
-    (void)convert::SetScenarioNumber(&scenario, axes_[a].field, value, axes_[a].field);
+    const double value = axes_[a].Value(Pick(a, index));
     if (parameters != nullptr) {
       v1::AxisValue av;
       av.set_field(axes_[a].field);
       av.set_value(value);
       parameters->push_back(std::move(av));
     }
+    Status s = convert::SetScenarioNumber(scenario, axes_[a].field, value, axes_[a].field);
+    if (!s.ok()) return s;
   }
+  return Status::Ok();
+}
+
+v1::Scenario SweepPlan::PointScenario(uint64_t index,
+                                      std::vector<v1::AxisValue>* parameters) const {
+  v1::Scenario scenario;
+  (void)MakePoint(index, &scenario, parameters);  // checked by ValidatePoints
   return scenario;
 }
 
 grpc::Status SweepPlan::ValidatePoints(const ServiceLimits& limits, size_t max_violations) const {
   Violations violations;
   std::vector<v1::AxisValue> parameters;
-  for (uint64_t i = 0; i < size_ && violations.size() < max_violations; ++i) {
-    const v1::Scenario message = PointScenario(i, &parameters);
-    Result<Scenario> scenario = convert::ResolveScenario(message);
+  v1::Scenario message;
+  const uint64_t end = first_ + size_;
+  for (uint64_t i = first_; i < end && violations.size() < max_violations; ++i) {
+    Status made = MakePoint(i, &message, &parameters);
+    Result<Scenario> scenario =
+        made.ok() ? convert::ResolveScenario(message) : Result<Scenario>(made);
     std::string where;
     if (single_) {
       where = prefix_;
@@ -213,8 +252,7 @@ grpc::Status SweepPlan::ValidatePoints(const ServiceLimits& limits, size_t max_v
           on_axis = true;
           violations.Add(Indexed(prefix_, "axes", a),
                          "value " + FormatNumber(parameters[a].value()) + " (point " +
-                             std::to_string(i) +
-                             "): " + (s.rule().empty() ? s.message() : s.rule()));
+                             std::to_string(i) + "): " + Rule(s));
         }
       }
       if (!on_axis) {

@@ -12,6 +12,7 @@ foreach(test
     errors_and_limits_test
     cancel_and_concurrency_test
     sweep_test
+    sweep_size_test
     jobs_test
     server_process_test
     cpu_budget_test

@@ -154,8 +154,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   sweep_cmd->add_option("--output,-o", sweep.output,
                         "write the rows to this file (default: stdout)");
-  sweep_cmd->add_option("--chunk", sweep.run.chunk_points,
-                        "points per call (default: spread over --parallel calls)");
+  sweep_cmd->add_option(
+      "--chunk", sweep.run.chunk_points,
+      "points per call, a point range of the sweep (default: spread over --parallel "
+      "calls); the server's max_sweep_points limits each call, not the sweep");
   sweep_cmd
       ->add_option("--parallel", sweep.run.parallel_calls,
                    "calls in flight (spread over the target's servers)")

@@ -1,14 +1,16 @@
-// Sweep plan: splits a SweepSpec into chunks, each itself a SweepSpec that
-// covers a contiguous range of the sweep's point indices. Each chunk runs as
-// its own RunSweep call, and a call runs on one server, so chunks are what lets
-// round-robin load balancing spread a sweep over replicas (and what a client
-// retries on another replica when one dies).
+// Sweep plan: splits a sweep into chunks of consecutive point indices. Each
+// chunk runs as its own RunSweep call with the whole SweepSpec and a
+// PointRange (service.proto), and a call runs on one server, so chunks are
+// what lets round-robin load balancing spread a sweep over replicas (and what
+// a client retries on another replica when one dies). The server is the only
+// place that turns a SweepSpec into points and parameter values: a chunk runs
+// bit for bit the points of the whole sweep, and reports them with their
+// indices in the whole sweep.
 //
-// Point order is the server's: Cartesian with the last axis fastest, zip by
-// position, or the explicit scenario list. A chunk fixes the leading axes to
-// single values, takes a contiguous slice of one axis and keeps the remaining
-// axes whole; the server's point i of a chunk is point first_index + i of the
-// sweep.
+// The server's max_sweep_points limits one call, i.e. one chunk: a sweep sent
+// in chunks of at most that many points may be larger (the intended contract:
+// the limit bounds the cost of a call, and a client pays for a larger sweep
+// with more calls).
 //
 // Thread safety: pure functions.
 #pragma once
@@ -22,21 +24,14 @@
 namespace swingplate::cli {
 
 struct SweepChunk {
-  v1::SweepSpec spec;
   uint64_t first_index = 0;
   uint64_t count = 0;
 };
 
+// The sweep's number of points (an error beyond 2^64 - 1).
 CliResult<uint64_t> CountPoints(const v1::SweepSpec& spec);
 
-// The values of an axis in order (lists as given, spacings computed as the
-// server computes them: with f = i / (count - 1), linear start + f (stop - start)
-// rounded once (a fused multiply-add), log start (stop / start)^f, and the last
-// value exactly stop), so that chunks that send a slice as a list run bit for
-// bit the same points.
-std::vector<double> AxisValues(const v1::Axis& axis);
-
-// Chunks of at most `max_points` points (>= 1) covering [0, CountPoints) in order.
-CliResult<std::vector<SweepChunk>> SplitSweep(const v1::SweepSpec& spec, uint64_t max_points);
+// Chunks of at most `max_points` points (>= 1) covering [0, total) in order.
+std::vector<SweepChunk> SplitSweep(uint64_t total, uint64_t max_points);
 
 }  // namespace swingplate::cli

@@ -22,13 +22,12 @@ class SweepState {
       : seen_(total, false), total_(total), on_point_(on_point), on_progress_(on_progress) {}
 
   // Reports a point unless an earlier attempt already did.
-  void Deliver(v1::PointResult& point, uint64_t first_index) {
+  void Deliver(const v1::PointResult& point) {
     std::lock_guard lock(mutex_);
-    const uint64_t index = first_index + point.index();
+    const uint64_t index = point.index();  // in the whole sweep
     if (index >= total_ || seen_[index] || error_) return;
     seen_[index] = true;
     ++done_;
-    point.set_index(index);
     if (on_point_) on_point_(point);
     if (on_progress_) on_progress_(done_, total_);
   }
@@ -80,9 +79,14 @@ class SweepState {
 bool Transient(grpc::StatusCode code) { return code == grpc::StatusCode::UNAVAILABLE; }
 
 void RunChunk(v1::SimulationService::Stub& stub, const ConnectionOptions& connection,
-              const SweepChunk& chunk, const SweepRunOptions& options, SweepState& state) {
+              const v1::SweepSpec& spec, const SweepChunk& chunk, const SweepRunOptions& options,
+              SweepState& state) {
   v1::SweepRequest request;
-  *request.mutable_sweep() = chunk.spec;
+  *request.mutable_sweep() = spec;
+  if (chunk.count < state.total()) {
+    request.mutable_point_range()->set_first_point(chunk.first_index);
+    request.mutable_point_range()->set_point_count(chunk.count);
+  }
   if (options.history.channels_size() > 0 || options.history.max_samples() > 0) {
     *request.mutable_history() = options.history;
   }
@@ -94,7 +98,7 @@ void RunChunk(v1::SimulationService::Stub& stub, const ConnectionOptions& connec
     auto reader = stub.RunSweep(&context, request);
     v1::SweepResponse response;
     while (reader->Read(&response)) {
-      if (response.has_point()) state.Deliver(*response.mutable_point(), chunk.first_index);
+      if (response.has_point()) state.Deliver(response.point());
     }
     const grpc::Status status = reader->Finish();
     state.Unregister(&context);
@@ -109,7 +113,7 @@ void RunChunk(v1::SimulationService::Stub& stub, const ConnectionOptions& connec
     }
     if (!Transient(status.error_code()) || attempt >= attempts) {
       CliError error = RpcError(status, "RunSweep", connection.target);
-      if (chunk.count < state.total()) {  // the server numbers points within the call
+      if (chunk.count < state.total()) {
         error.message += "\n  (the call had sweep points " + std::to_string(chunk.first_index) +
                          ".." + std::to_string(chunk.first_index + chunk.count - 1) + ")";
       }
@@ -133,18 +137,17 @@ CliResult<uint64_t> RunSweepInChunks(const std::shared_ptr<grpc::Channel>& chann
       options.chunk_points > 0 ? options.chunk_points
                                : std::max<uint64_t>(1, (*total + 4 * parallel - 1) /
                                                            (4 * static_cast<uint64_t>(parallel)));
-  auto chunks = SplitSweep(spec, chunk_points);
-  if (!chunks.ok()) return chunks.error();
+  const std::vector<SweepChunk> chunks = SplitSweep(*total, chunk_points);
 
   SweepState state(*total, on_point, on_progress);
   auto stub = v1::SimulationService::NewStub(channel);
   std::atomic<size_t> next{0};
   std::vector<std::thread> workers;
-  const size_t threads = std::min<size_t>(static_cast<size_t>(parallel), chunks->size());
+  const size_t threads = std::min<size_t>(static_cast<size_t>(parallel), chunks.size());
   for (size_t t = 0; t < threads; ++t) {
     workers.emplace_back([&] {
-      for (size_t i = next++; i < chunks->size() && !state.failed(); i = next++) {
-        RunChunk(*stub, connection, (*chunks)[i], options, state);
+      for (size_t i = next++; i < chunks.size() && !state.failed(); i = next++) {
+        RunChunk(*stub, connection, spec, chunks[i], options, state);
       }
     });
   }

@@ -50,7 +50,7 @@ JobCost BoundJobCost(const v1::SubmitJobRequest& request, const SweepPlan& plan,
   // Point by point (the cap alone would refuse long sweeps of short runs),
   // until the sum is over the sample limit.
   uint64_t samples = 0;
-  for (uint64_t i = 0; i < plan.size(); ++i) {
+  for (uint64_t i = plan.first(); i < plan.first() + plan.size(); ++i) {  // sweep indices
     Result<Scenario> scenario = convert::ResolveScenario(plan.PointScenario(i, nullptr));
     // Points were validated before; an unresolvable one counts at the cap.
     const uint64_t run =

@@ -42,11 +42,14 @@ std::string NewJobId() {
 grpc::Status BuildJobPlan(const v1::SubmitJobRequest& request, const ServiceLimits& limits,
                           SweepPlan* plan, PointOptions* options) {
   switch (request.work_case()) {
-    case v1::SubmitJobRequest::kSweep:
-      if (grpc::Status s = SweepPlan::Build(request.sweep(), "sweep", limits, plan); !s.ok())
+    case v1::SubmitJobRequest::kSweep: {
+      const v1::PointRange* range = request.has_point_range() ? &request.point_range() : nullptr;
+      if (grpc::Status s = SweepPlan::Build(request.sweep(), "sweep", limits, plan, range); !s.ok())
         return s;
       break;
+    }
     case v1::SubmitJobRequest::kScenario:
+      if (request.has_point_range()) return InvalidArgument("point_range", "only with a sweep");
       *plan = SweepPlan::Single(request.scenario(), "scenario");
       break;
     case v1::SubmitJobRequest::WORK_NOT_SET:
@@ -250,7 +253,7 @@ Status JobManager::Start(const StoredJob& stored) {
   std::vector<uint64_t> pending;
   pending.reserve(plan.size() - std::min<uint64_t>(plan.size(), stored_points->size()));
   size_t s = 0;
-  for (uint64_t i = 0; i < plan.size(); ++i) {
+  for (uint64_t i = plan.first(); i < plan.first() + plan.size(); ++i) {  // sweep indices
     while (s < stored_points->size() && (*stored_points)[s] < i) ++s;
     if (s < stored_points->size() && (*stored_points)[s] == i) continue;
     pending.push_back(i);

@@ -59,7 +59,8 @@ double SweepPlan::Axis::Value(uint64_t j) const {
 }
 
 grpc::Status SweepPlan::Build(const v1::SweepSpec& spec, std::string_view prefix,
-                              const ServiceLimits& limits, SweepPlan* plan) {
+                              const ServiceLimits& limits, SweepPlan* plan,
+                              const v1::PointRange* range, std::string_view range_field) {
   SweepPlan p;
   p.prefix_ = std::string(prefix);
   p.base_ = spec.base();
@@ -68,16 +69,13 @@ grpc::Status SweepPlan::Build(const v1::SweepSpec& spec, std::string_view prefix
   if (spec.scenarios_size() > 0) {
     if (spec.axes_size() > 0) {
       violations.Add(JoinFieldPath(prefix, "scenarios"), "an explicit list excludes axes");
+      return violations.ToStatus();
     }
-    if (static_cast<uint64_t>(spec.scenarios_size()) > limits.max_sweep_points) {
-      return ResourceExhausted("max_sweep_points", JoinFieldPath(prefix, "scenarios") + " has " +
-                                                       std::to_string(spec.scenarios_size()) +
-                                                       " points, limit " +
-                                                       std::to_string(limits.max_sweep_points));
-    }
-    if (!violations.empty()) return violations.ToStatus();
-    p.explicit_.assign(spec.scenarios().begin(), spec.scenarios().end());
-    p.size_ = p.explicit_.size();
+    p.total_ = static_cast<uint64_t>(spec.scenarios_size());
+    const std::string source = JoinFieldPath(prefix, "scenarios");
+    if (grpc::Status s = p.SelectRange(range, range_field, limits, source); !s.ok()) return s;
+    p.explicit_.assign(spec.scenarios().begin() + static_cast<int>(p.first_),
+                       spec.scenarios().begin() + static_cast<int>(p.first_ + p.size_));
     *plan = std::move(p);
     return grpc::Status::OK;
   }
@@ -111,15 +109,46 @@ grpc::Status SweepPlan::Build(const v1::SweepSpec& spec, std::string_view prefix
                SizeSource(spec.axes(static_cast<int>(a)), where);
   }
   if (!violations.empty()) return violations.ToStatus();
-  if (total > limits.max_sweep_points) {
-    const std::string count =
-        total == kMaxPoints ? "more than " + std::to_string(kMaxPoints - 1) : std::to_string(total);
-    return ResourceExhausted("max_sweep_points", "the sweep has " + count + " points (" + sources +
-                                                     "), limit " +
-                                                     std::to_string(limits.max_sweep_points));
-  }
-  p.size_ = total;
+  p.total_ = total;
+  if (grpc::Status s = p.SelectRange(range, range_field, limits, sources); !s.ok()) return s;
   *plan = std::move(p);
+  return grpc::Status::OK;
+}
+
+grpc::Status SweepPlan::SelectRange(const v1::PointRange* range, std::string_view range_field,
+                                    const ServiceLimits& limits, const std::string& sources) {
+  const std::string limit = ", limit " + std::to_string(limits.max_sweep_points);
+  if (total_ == kMaxPoints) {  // saturated: not even indexable
+    return ResourceExhausted("max_sweep_points", "the sweep has more than " +
+                                                     std::to_string(kMaxPoints - 1) + " points (" +
+                                                     sources + ")" + limit);
+  }
+  first_ = 0;
+  size_ = total_;
+  if (range != nullptr) {
+    const std::string field(range_field);
+    first_ = range->first_point();
+    if (first_ >= total_) {
+      return InvalidArgument(JoinFieldPath(field, "first_point"),
+                             "must be < the sweep's " + std::to_string(total_) + " points");
+    }
+    size_ = range->point_count() == 0 ? total_ - first_ : range->point_count();
+    if (size_ > total_ - first_) {
+      return InvalidArgument(JoinFieldPath(field, "point_count"),
+                             "first_point " + std::to_string(first_) + " + point_count " +
+                                 std::to_string(size_) + " exceeds the sweep's " +
+                                 std::to_string(total_) + " points");
+    }
+    if (size_ > limits.max_sweep_points) {
+      return ResourceExhausted("max_sweep_points",
+                               field + " has " + std::to_string(size_) + " points" + limit);
+    }
+  }
+  if (size_ > limits.max_sweep_points) {
+    return ResourceExhausted("max_sweep_points", "the sweep has " + std::to_string(size_) +
+                                                     " points (" + sources + ")" + limit +
+                                                     "; send it in parts with point_range");
+  }
   return grpc::Status::OK;
 }
 
@@ -188,6 +217,7 @@ SweepPlan SweepPlan::Single(const v1::Scenario& scenario, std::string_view prefi
   p.prefix_ = std::string(prefix);
   p.single_ = true;
   p.explicit_.push_back(scenario);
+  p.total_ = 1;
   p.size_ = 1;
   return p;
 }
@@ -201,8 +231,8 @@ uint64_t SweepPlan::Pick(size_t a, uint64_t index) const {
 Status SweepPlan::MakePoint(uint64_t index, v1::Scenario* scenario,
                             std::vector<v1::AxisValue>* parameters) const {
   if (parameters != nullptr) parameters->clear();
-  if (!explicit_.empty()) {
-    *scenario = explicit_.at(static_cast<size_t>(index));
+  if (!explicit_.empty()) {  // the range's scenarios only
+    *scenario = explicit_.at(static_cast<size_t>(index - first_));
     return Status::Ok();
   }
   *scenario = base_;

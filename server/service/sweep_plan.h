@@ -37,14 +37,21 @@ class SweepPlan {
   // without expanding (lists, spacing bounds); the points' scenarios are
   // checked by ValidatePoints. `prefix` is the request field ("sweep").
   // INVALID_ARGUMENT or RESOURCE_EXHAUSTED (max_sweep_points) on failure.
+  // `range` (optional; `range_field` names it, "point_range") selects points
+  // of the sweep (service.proto, PointRange); max_sweep_points limits the
+  // plan's points, i.e. the range.
   static grpc::Status Build(const v1::SweepSpec& spec, std::string_view prefix,
-                            const ServiceLimits& limits, SweepPlan* plan);
+                            const ServiceLimits& limits, SweepPlan* plan,
+                            const v1::PointRange* range = nullptr,
+                            std::string_view range_field = "point_range");
   // A single scenario as a one-point plan (jobs); `prefix` e.g. "scenario".
   static SweepPlan Single(const v1::Scenario& scenario, std::string_view prefix);
 
-  // Points of the plan: indices first() .. first() + size() - 1.
+  // Points of the plan: indices first() .. first() + size() - 1 of the
+  // sweep's total() points (the whole sweep without a range).
   uint64_t size() const { return size_; }
   uint64_t first() const { return first_; }
+  uint64_t total() const { return total_; }
   // Canonical axis field paths, in axis order (empty for explicit lists).
   const std::vector<std::string>& fields() const { return fields_; }
 
@@ -69,6 +76,10 @@ class SweepPlan {
     double Value(uint64_t j) const;
   };
 
+  // Sets first_ and size_ from the range over total_, within the limit;
+  // `sources` says where a too large total comes from.
+  grpc::Status SelectRange(const v1::PointRange* range, std::string_view range_field,
+                           const ServiceLimits& limits, const std::string& sources);
   // Spec axis `a` (index a of the request) checked against the axes before it.
   Axis ParseAxis(const v1::Axis& axis, size_t a, Violations* violations) const;
   // Axis a's value index at point `index`.
@@ -85,6 +96,7 @@ class SweepPlan {
   bool zip_ = false;
   std::vector<v1::Scenario> explicit_;
   std::vector<std::string> fields_;
+  uint64_t total_ = 0;
   uint64_t first_ = 0;
   uint64_t size_ = 0;
 };

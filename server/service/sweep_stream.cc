@@ -50,12 +50,13 @@ class SweepCall : public std::enable_shared_from_this<SweepCall> {
     if (outlet_->cancelled()) return outlet_->Close(grpc::Status::CANCELLED);
     v1::SweepResponse header;
     header.mutable_header()->set_total(plan_.size());
+    header.mutable_header()->set_sweep_points(plan_.total());
     for (const std::string& f : plan_.fields()) header.mutable_header()->add_fields(f);
     *header.mutable_progress() = clock_.Make(0);
     outlet_->Push(std::move(header), /*force=*/true);
 
     std::vector<uint64_t> items(plan_.size());
-    std::iota(items.begin(), items.end(), uint64_t{0});
+    std::iota(items.begin(), items.end(), plan_.first());  // indices in the whole sweep
     auto self = shared_from_this();
     window_ = TaskWindow::Create(
         env_.pool, std::move(items), 2 * env_.pool->size(), [self](uint64_t i) { self->RunOne(i); },
@@ -144,7 +145,9 @@ namespace {
 void BeginRunSweep(const v1::SweepRequest& request, const ServiceEnvironment& env,
                    const std::shared_ptr<Outlet>& outlet, CallRecord* record) {
   SweepPlan plan;
-  if (grpc::Status s = SweepPlan::Build(request.sweep(), "sweep", env.limits, &plan); !s.ok()) {
+  const v1::PointRange* range = request.has_point_range() ? &request.point_range() : nullptr;
+  if (grpc::Status s = SweepPlan::Build(request.sweep(), "sweep", env.limits, &plan, range);
+      !s.ok()) {
     outlet->Close(s);
     return;
   }

@@ -2,11 +2,15 @@
 // cartesian product beyond 2^64, is refused from the request's arithmetic
 // alone, before any axis value or point is allocated, by RunSweep and by
 // SubmitJob, against the real swingplate-server binary; the server stays up
-// and its memory does not grow. Also: axis values computed by point index.
+// and its memory does not grow. Also: axis values computed by point index, and
+// point-index ranges (service.proto, PointRange): a sweep run in parts equals
+// the sweep run whole, bit for bit, with the whole sweep's indices.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -38,11 +42,13 @@ v1::SweepSpec HugeSweep(uint32_t count, int axes) {
 }
 
 grpc::Status RunSweep(Stubs& stubs, const v1::SweepSpec& spec,
-                      std::vector<v1::SweepResponse>* out = nullptr) {
+                      std::vector<v1::SweepResponse>* out = nullptr,
+                      const v1::PointRange* range = nullptr) {
   grpc::ClientContext context;
   SetDeadline(&context);
   v1::SweepRequest request;
   *request.mutable_sweep() = spec;
+  if (range != nullptr) *request.mutable_point_range() = *range;
   auto reader = stubs.sim->RunSweep(&context, request);
   v1::SweepResponse response;
   while (reader->Read(&response)) {
@@ -51,14 +57,23 @@ grpc::Status RunSweep(Stubs& stubs, const v1::SweepSpec& spec,
   return reader->Finish();
 }
 
-grpc::Status SubmitJob(Stubs& stubs, const v1::SweepSpec& spec, const std::string& id) {
+grpc::Status SubmitJob(Stubs& stubs, const v1::SweepSpec& spec, const std::string& id,
+                       const v1::PointRange* range = nullptr, v1::Job* job = nullptr) {
   grpc::ClientContext context;
   SetDeadline(&context);
   v1::SubmitJobRequest request;
   request.set_request_id(id);
   *request.mutable_sweep() = spec;
-  v1::Job job;
-  return stubs.jobs->SubmitJob(&context, request, &job);
+  if (range != nullptr) *request.mutable_point_range() = *range;
+  v1::Job ignored;
+  return stubs.jobs->SubmitJob(&context, request, job != nullptr ? job : &ignored);
+}
+
+v1::PointRange Range(uint64_t first, uint64_t count) {
+  v1::PointRange range;
+  range.set_first_point(first);
+  range.set_point_count(count);
+  return range;
 }
 
 void ExpectRefusedSize(const grpc::Status& status, const std::string& field) {
@@ -121,7 +136,7 @@ TEST(SweepSizeTest, AxisValuesByPointIndex) {
     ASSERT_EQ(r.point().parameters_size(), 2);
     values[r.point().index()] = {r.point().parameters(0).value(), r.point().parameters(1).value()};
   }
-  const std::vector<std::vector<double>> expected = {{1e8, -1e-4},   {1e8, 2e-4},   {1.5e8, -1e-4},
+  const std::vector<std::vector<double>> expected = {{1e8, -1e-4},  {1e8, 2e-4},  {1.5e8, -1e-4},
                                                      {1.5e8, 2e-4}, {2e8, -1e-4}, {2e8, 2e-4}};
   EXPECT_EQ(values, expected);
 }
@@ -141,6 +156,138 @@ TEST(SweepSizeTest, InteriorSpacingValuesAreValidated) {
   ExpectBadRequest(sweep, "sweep.axes[0]");
   EXPECT_NE(sweep.error_message().find("point 1"), std::string::npos) << sweep.error_message();
   ExpectBadRequest(SubmitJob(server.stubs(), spec, "fraction"), "sweep.axes[0]");
+}
+
+// Point results by index (wall time cleared, so that equal runs compare equal).
+std::map<uint64_t, v1::PointResult> ByIndex(const std::vector<v1::PointResult>& results) {
+  std::map<uint64_t, v1::PointResult> out;
+  for (v1::PointResult r : results) {
+    r.mutable_summary()->mutable_stats()->clear_wall_seconds();
+    EXPECT_TRUE(out.emplace(r.index(), r).second) << "index " << r.index() << " twice";
+  }
+  return out;
+}
+
+std::vector<v1::PointResult> Points(const std::vector<v1::SweepResponse>& responses) {
+  std::vector<v1::PointResult> out;
+  for (const v1::SweepResponse& r : responses) {
+    if (r.has_point()) out.push_back(r.point());
+  }
+  return out;
+}
+
+std::vector<v1::PointResult> JobResults(Stubs& stubs, const std::string& job_id) {
+  std::vector<v1::PointResult> out;
+  v1::WatchJobRequest request;
+  request.set_job_id(job_id);
+  grpc::ClientContext context;
+  SetDeadline(&context);
+  auto reader = stubs.jobs->WatchJob(&context, request);
+  v1::JobUpdate update;
+  while (reader->Read(&update)) {
+    if (update.has_result()) out.push_back(update.result());
+  }
+  EXPECT_TRUE(reader->Finish().ok());
+  return out;
+}
+
+bool SameResults(const std::map<uint64_t, v1::PointResult>& a,
+                 const std::map<uint64_t, v1::PointResult>& b) {
+  if (a.size() != b.size()) return false;
+  for (const auto& [index, result] : a) {
+    auto other = b.find(index);
+    if (other == b.end() || other->second.SerializeAsString() != result.SerializeAsString()) {
+      ADD_FAILURE() << "point " << index << " differs";
+      return false;
+    }
+  }
+  return true;
+}
+
+// 2 x 7 = 14 points in three ranges (0..4, 5..9, 10..13): the same points,
+// parameters and summaries as the whole sweep, by RunSweep and by jobs.
+TEST(SweepRangeTest, ASweepInThreeRangesEqualsTheWholeSweep) {
+  InProcessServer server;
+  v1::SweepSpec spec = LinearSweep(ScenarioMessage(0.05), "damping", 0.01, 0.2, 7);
+  v1::Axis* stiffness = spec.add_axes();
+  stiffness->set_field("stiffness");
+  stiffness->mutable_list()->add_values(1.5e8);
+  stiffness->mutable_list()->add_values(4e8);
+  std::swap(*spec.mutable_axes(0), *spec.mutable_axes(1));  // stiffness slowest
+  std::vector<v1::SweepResponse> whole_responses;
+  ASSERT_TRUE(RunSweep(server.stubs(), spec, &whole_responses).ok());
+  const auto whole = ByIndex(Points(whole_responses));
+  ASSERT_EQ(whole.size(), 14u);
+  EXPECT_EQ(whole_responses.front().header().sweep_points(), 14u);
+
+  std::vector<v1::PointResult> parts, job_parts;
+  const v1::PointRange ranges[] = {Range(0, 5), Range(5, 5), Range(10, 0)};  // 0: to the end
+  for (const v1::PointRange& range : ranges) {
+    std::vector<v1::SweepResponse> responses;
+    ASSERT_TRUE(RunSweep(server.stubs(), spec, &responses, &range).ok());
+    ASSERT_TRUE(responses.front().has_header());
+    EXPECT_EQ(responses.front().header().total(), range.point_count() == 0 ? 4u : 5u);
+    EXPECT_EQ(responses.front().header().sweep_points(), 14u);
+    EXPECT_EQ(responses.back().progress().done(), responses.front().header().total());
+    for (const v1::PointResult& p : Points(responses)) {
+      EXPECT_GE(p.index(), range.first_point());
+      parts.push_back(p);
+    }
+    v1::Job job;
+    ASSERT_TRUE(
+        SubmitJob(server.stubs(), spec, "part-" + std::to_string(range.first_point()), &range, &job)
+            .ok());
+    EXPECT_EQ(job.progress().total(), responses.front().header().total());
+    for (const v1::PointResult& p : JobResults(server.stubs(), job.job_id())) {
+      job_parts.push_back(p);
+    }
+  }
+  EXPECT_TRUE(SameResults(ByIndex(parts), whole));
+  EXPECT_TRUE(SameResults(ByIndex(job_parts), whole));
+}
+
+TEST(SweepRangeTest, RangesAreCheckedAndTheLimitAppliesToTheRange) {
+  service::ServerOptions options = InProcessServer::Options();
+  options.limits.max_sweep_points = 4;
+  InProcessServer server(options);
+  const v1::SweepSpec spec = LinearSweep(ScenarioMessage(0.01), "damping", 0.01, 0.2, 10);
+  const grpc::Status whole = RunSweep(server.stubs(), spec);
+  ExpectQuotaFailure(whole, "max_sweep_points");
+  EXPECT_NE(whole.error_message().find("point_range"), std::string::npos) << whole.error_message();
+  const v1::PointRange too_many = Range(2, 5), from_start = Range(0, 0), past = Range(10, 1),
+                       over = Range(8, 3), fits = Range(6, 4);
+  ExpectQuotaFailure(RunSweep(server.stubs(), spec, nullptr, &too_many), "max_sweep_points");
+  ExpectQuotaFailure(SubmitJob(server.stubs(), spec, "r1", &from_start), "max_sweep_points");
+  ExpectBadRequest(RunSweep(server.stubs(), spec, nullptr, &past), "point_range.first_point");
+  ExpectBadRequest(SubmitJob(server.stubs(), spec, "r2", &over), "point_range.point_count");
+  std::vector<v1::SweepResponse> responses;
+  ASSERT_TRUE(RunSweep(server.stubs(), spec, &responses, &fits).ok());
+  std::vector<uint64_t> indices;
+  for (const v1::PointResult& p : Points(responses)) indices.push_back(p.index());
+  std::sort(indices.begin(), indices.end());
+  EXPECT_EQ(indices, (std::vector<uint64_t>{6, 7, 8, 9}));
+
+  v1::SubmitJobRequest scenario_job;
+  scenario_job.set_request_id("r3");
+  *scenario_job.mutable_scenario() = ScenarioMessage(0.01);
+  *scenario_job.mutable_point_range() = fits;
+  grpc::ClientContext context;
+  v1::Job job;
+  ExpectBadRequest(server.jobs().SubmitJob(&context, scenario_job, &job), "point_range");
+}
+
+// The last three points of a 2^32 - 1 point axis: indexable without the
+// axis; the last is `stop` exactly.
+TEST(SweepRangeTest, TheEndOfAHugeAxis) {
+  InProcessServer server;
+  const v1::PointRange end = Range(kHugeCount - 3, 3);
+  std::vector<v1::SweepResponse> responses;
+  ASSERT_TRUE(RunSweep(server.stubs(), HugeSweep(kHugeCount, 1), &responses, &end).ok());
+  const auto points = ByIndex(Points(responses));
+  ASSERT_EQ(points.size(), 3u);
+  EXPECT_EQ(points.at(kHugeCount - 1).parameters(0).value(), 2e8);
+  EXPECT_LT(points.at(kHugeCount - 2).parameters(0).value(), 2e8);
+  EXPECT_GT(points.at(kHugeCount - 3).parameters(0).value(), 2e8 - 1e-1);
 }
 
 }  // namespace

@@ -212,7 +212,10 @@ class Client:
         attaches a decimated history to each point. progress=True shows a tqdm
         bar; a callable(done, total) gets the counts. The sweep runs as
         concurrent calls of chunk_size points (parallel in flight) so that a
-        round-robin target spreads it over replicas."""
+        round-robin target spreads it over replicas: each call is a point
+        range of the same sweep (the server expands it; the values are those
+        of the whole sweep, bit for bit). The server's max_sweep_points
+        limits each call, not the sweep."""
         message = build_spec(spec, base=base, axes=axes, zip=zip, scenarios=scenarios)
         history_options = to_message(history, service_pb2.HistoryOptions) if history is not None else None
         return run_sweep(self._simulation_stub, message, history=history_options, chunk_size=chunk_size,

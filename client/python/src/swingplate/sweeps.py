@@ -1,14 +1,18 @@
 """Sweeps: building a SweepSpec from Python values, splitting it into chunks
 and running the chunks as concurrent RunSweep calls.
 
-One RunSweep call runs on one server, so a sweep is split into chunks (each
-itself a SweepSpec covering a contiguous range of point indices) that a
-round-robin channel spreads over every replica; a chunk whose call fails with
-UNAVAILABLE is run again on whichever replica answers, and points already
-received are not reported twice. Point order is the server's: Cartesian with
-the last axis fastest, zip by position, or the explicit scenario list. A chunk
-fixes the leading axes to single values, slices one axis and keeps the later
-axes whole, so the server's point i of a chunk is point first_index + i.
+One RunSweep call runs on one server, so a sweep is split into chunks of
+consecutive point indices that a round-robin channel spreads over every
+replica: each chunk sends the whole SweepSpec with a PointRange
+(service.proto), and the server, the only place that expands a sweep, runs
+exactly those points of the whole sweep (bit for bit the same parameter
+values) and reports them with their indices in the whole sweep. A chunk whose
+call fails with UNAVAILABLE is run again on whichever replica answers, and
+points already received are not reported twice.
+
+The server's max_sweep_points limits one call, i.e. one chunk: a sweep sent in
+chunks of at most that many points may be larger (the intended contract: the
+limit bounds the cost of a call).
 
 Thread safety: run_sweep blocks until the sweep ends; it calls `on_point`
 from its worker threads one at a time (under a lock).
@@ -19,7 +23,6 @@ import math
 import threading
 import time
 from concurrent.futures import FIRST_EXCEPTION, ThreadPoolExecutor, wait
-from fractions import Fraction
 from typing import Any, Callable, Iterable, Iterator, List, Mapping, NamedTuple, Optional, Sequence, Tuple, Union
 
 import grpc
@@ -88,31 +91,6 @@ def build_spec(spec: Any = None, *, base: Any = None, axes: Optional[AxesLike] =
     return message
 
 
-def axis_values(axis: service_pb2.Axis) -> List[float]:
-    """The axis' values in order, computed as the server computes them (so a
-    chunk that sends a slice as a list runs bit for bit the same points)."""
-    kind = axis.WhichOneof("values")
-    if kind == "list":
-        return list(axis.list.values)
-    if kind is None:
-        raise ValueError(f"sweep axis {axis.field!r} has no values")
-    s = getattr(axis, kind)
-    values = []
-    span = s.stop - s.start
-    for i in range(s.count):
-        f = 0.0 if s.count == 1 else i / (s.count - 1)
-        values.append(s.start * (s.stop / s.start) ** f if kind == "log" else _fma(f, span, s.start))
-    if len(values) > 1:
-        values[-1] = s.stop  # inclusive, exactly
-    return values
-
-
-def _fma(a: float, b: float, c: float) -> float:
-    """a * b + c rounded once, as the server's (FMA-contracted) C++ computes
-    start + f * (stop - start); exact rational arithmetic, then one rounding."""
-    return float(Fraction(a) * Fraction(b) + Fraction(c))
-
-
 def _axis_size(axis: service_pb2.Axis) -> int:
     kind = axis.WhichOneof("values")
     if kind is None:
@@ -138,62 +116,16 @@ def count_points(spec: service_pb2.SweepSpec) -> int:
 
 
 class Chunk(NamedTuple):
-    spec: service_pb2.SweepSpec
+    """Points first_index .. first_index + count - 1 of a sweep."""
     first_index: int
     count: int
-
-
-def _list_axis(axis: service_pb2.Axis, values: List[float], begin: int, end: int) -> service_pb2.Axis:
-    out = service_pb2.Axis(field=axis.field)
-    out.list.values.extend(values[begin:end])
-    return out
 
 
 def split_sweep(spec: service_pb2.SweepSpec, max_points: int) -> List[Chunk]:
     """Chunks of at most max_points points covering the sweep in order."""
     total = count_points(spec)
     max_points = max(1, int(max_points))
-    if total <= max_points:
-        return [Chunk(spec, 0, total)]
-    frame = service_pb2.SweepSpec()
-    frame.CopyFrom(spec)
-    del frame.axes[:]
-    del frame.scenarios[:]
-
-    def chunk(first: int, count: int, axes=(), scenarios=()) -> Chunk:
-        part = service_pb2.SweepSpec()
-        part.CopyFrom(frame)
-        part.axes.extend(axes)
-        part.scenarios.extend(scenarios)
-        return Chunk(part, first, count)
-
-    if spec.scenarios:
-        return [chunk(b, min(total, b + max_points) - b, scenarios=spec.scenarios[b:b + max_points])
-                for b in range(0, total, max_points)]
-    values = [axis_values(a) for a in spec.axes]
-    if _is_zip(spec):
-        return [chunk(b, min(total, b + max_points) - b,
-                      axes=[_list_axis(a, v, b, b + max_points) for a, v in zip(spec.axes, values)])
-                for b in range(0, total, max_points)]
-    # Cartesian: split at the first axis whose inner block fits into a chunk.
-    n = len(values)
-    inner = [1] * n
-    for a in range(n - 2, -1, -1):
-        inner[a] = inner[a + 1] * len(values[a + 1])
-    d = next(a for a in range(n) if inner[a] <= max_points)
-    per_chunk = max(1, max_points // inner[d])
-    outer = math.prod(len(v) for v in values[:d])
-    chunks = []
-    for o in range(outer):
-        lead, rest = [0] * d, o
-        for a in range(d - 1, -1, -1):
-            lead[a], rest = rest % len(values[a]), rest // len(values[a])
-        for b in range(0, len(values[d]), per_chunk):
-            e = min(len(values[d]), b + per_chunk)
-            axes = ([_list_axis(spec.axes[a], values[a], lead[a], lead[a] + 1) for a in range(d)]
-                    + [_list_axis(spec.axes[d], values[d], b, e)] + list(spec.axes[d + 1:]))
-            chunks.append(chunk((o * len(values[d]) + b) * inner[d], (e - b) * inner[d], axes=axes))
-    return chunks
+    return [Chunk(b, min(max_points, total - b)) for b in range(0, total, max_points)]
 
 
 class Point:
@@ -292,7 +224,10 @@ def run_sweep(stub, spec: service_pb2.SweepSpec, *, history: Optional[service_pb
     update, close = progress_reporter(progress, total)
 
     def run_chunk(chunk: Chunk) -> None:
-        request = service_pb2.SweepRequest(sweep=chunk.spec)
+        request = service_pb2.SweepRequest(sweep=spec)
+        if chunk.count < total:
+            request.point_range.first_point = chunk.first_index
+            request.point_range.point_count = chunk.count
         if history is not None:
             request.history.CopyFrom(history)
         for attempt in range(1, max(1, max_attempts) + 1):
@@ -305,7 +240,7 @@ def run_sweep(stub, spec: service_pb2.SweepSpec, *, history: Optional[service_pb
                 for response in call:
                     if response.WhichOneof("payload") != "point":
                         continue
-                    index = chunk.first_index + response.point.index
+                    index = response.point.index  # in the whole sweep
                     with lock:
                         if index >= total or seen[index]:
                             continue
@@ -327,7 +262,7 @@ def run_sweep(stub, spec: service_pb2.SweepSpec, *, history: Optional[service_pb
                     return
                 if error.code() != grpc.StatusCode.UNAVAILABLE or attempt >= max_attempts:
                     failure = from_rpc_error(error, "RunSweep")
-                    if len(chunks) > 1:  # the server numbers points within the call
+                    if len(chunks) > 1:
                         last = chunk.first_index + chunk.count - 1
                         failure.message += f" [the call had sweep points {chunk.first_index}..{last}]"
                     raise failure from None
@@ -359,5 +294,5 @@ def run_sweep(stub, spec: service_pb2.SweepSpec, *, history: Optional[service_pb
     return SweepResult(points)
 
 
-__all__ = ["Spacing", "linear", "log", "build_spec", "axis_values", "count_points", "split_sweep",
+__all__ = ["Spacing", "linear", "log", "build_spec", "count_points", "split_sweep",
            "Chunk", "Point", "SweepResult", "run_sweep", "SwingplateError"]

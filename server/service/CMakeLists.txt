@@ -34,3 +34,5 @@ target_link_libraries(swingplate_service
          swingplate_reflection_proto swingplate_text gRPC::grpc++ Threads::Threads
   PRIVATE swingplate_api_descriptor_set SQLite::SQLite3)
 target_compile_options(swingplate_service PRIVATE ${SWINGPLATE_WARNINGS})
+# Axis values must not depend on -march (FMA) or the compiler's contraction.
+set_source_files_properties(axis_spacing.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -11,8 +11,13 @@
 namespace swingplate::service {
 
 // Point j (0 <= j < count) of start..stop (inclusive), count >= 1 (count 1:
-// start). Linear: start + j (stop - start) / (count - 1). Log (start, stop > 0):
-// start (stop / start)^(j / (count - 1)). j = count - 1 gives stop exactly.
+// start); j = count - 1 gives stop exactly.
+// Linear: the double nearest to the exact rational
+// start + j (stop - start) / (count - 1) (ties to even), computed exactly
+// with error-free transformations (no FMA contraction, no -march dependence;
+// beyond magnitudes of 2^960 after an exact scaling by 2^-128).
+// Log (start, stop > 0): start (stop / start)^f with f = j / (count - 1), each
+// operation rounded on its own (std::pow of the C library).
 double LinearSpacingValue(double start, double stop, uint64_t count, uint64_t j);
 double LogSpacingValue(double start, double stop, uint64_t count, uint64_t j);
 

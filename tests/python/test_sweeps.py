@@ -2,6 +2,7 @@
 explicit scenario lists, chunking into concurrent calls (same results as one
 call), per-point histories, progress."""
 import itertools
+from fractions import Fraction
 
 import numpy as np
 import pytest
@@ -91,3 +92,26 @@ def test_progress_bar_with_tqdm(client, capsys):
     assert len(result) == 2
     assert "2/2" in capsys.readouterr().err
 
+
+def exact_linear(start, stop, count):
+    """The documented rule (service.proto, Spacing): point j of linear(start,
+    stop, count) is the double nearest to the exact rational start + j (stop -
+    start) / (count - 1) (ties to even), computed here with fractions."""
+    a, b = Fraction(start), Fraction(stop)
+    return [float(a + j * (b - a) / (count - 1)) for j in range(count)]
+
+
+def test_linear_spacing_is_the_correctly_rounded_exact_value(client):
+    # linear(0.01, 0.2, 100): 28 of its values differ between one rounding of
+    # the fused f * (stop - start) + start and two (issue 11); the rule is neither.
+    base = {"preset": "paper_reproduction", "stop": {"kind": "STOP_FINAL_TIME", "final_time_s": 0.002}}
+    axes = {"damping": swingplate.linear(0.01, 0.2, 300), "stiffness": swingplate.linear(5e7, 6.5e8, 300),
+            "dl": swingplate.linear(-1e-4, 1e-4, 300)}
+    whole = client.sweep(base=base, axes=axes, zip=True, chunk_size=1000, parallel=1)
+    chunked = client.sweep(base=base, axes=axes, zip=True, chunk_size=7, parallel=3)
+    for field, spacing in axes.items():
+        expected = exact_linear(spacing.start, spacing.stop, spacing.count)
+        assert list(whole.parameter(field)) == expected, field
+        assert list(chunked.parameter(field)) == expected, field
+    small = client.sweep(base=base, axes={"damping": swingplate.linear(0.01, 0.2, 100)}, chunk_size=1000)
+    assert list(small.parameter("damping")) == exact_linear(0.01, 0.2, 100)

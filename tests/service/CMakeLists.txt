@@ -26,3 +26,20 @@ foreach(test
   target_compile_options(service_${test} PRIVATE ${SWINGPLATE_WARNINGS})
   gtest_discover_tests(service_${test} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS service TIMEOUT 120)
 endforeach()
+
+# The axis spacing compiled twice from its source, for baseline x86-64 and, where
+# the machine runs it, for x86-64-v3 with FMA contraction allowed: both must give
+# the correctly rounded values (issue 11: 28 of linear(0.01, 0.2, 100) differed).
+function(add_axis_spacing_test variant)  # ARGN: the variant's compile flags
+  set(target service_axis_spacing_test_${variant})
+  add_executable(${target} axis_spacing_test.cc ${PROJECT_SOURCE_DIR}/server/service/axis_spacing.cc)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/server)
+  target_compile_options(${target} PRIVATE ${SWINGPLATE_WARNINGS} ${ARGN})
+  target_link_libraries(${target} PRIVATE GTest::gtest_main)
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 30 TEST_PREFIX "${variant}."
+                       PROPERTIES LABELS service TIMEOUT 60)
+endfunction()
+add_axis_spacing_test(baseline -march=x86-64)
+if(SWINGPLATE_ARCH STREQUAL "x86-64-v3")
+  add_axis_spacing_test(v3 -march=x86-64-v3 -ffp-contract=fast)
+endif()

@@ -59,7 +59,7 @@ JobCost BoundJobCost(const v1::SubmitJobRequest& request, const SweepPlan& plan,
   // until the sum is over the sample limit.
   uint64_t samples = 0, counted = 0;
   while (counted < plan.size()) {
-    const uint64_t i = counted++;
+    const uint64_t i = plan.first() + counted++;  // sweep indices
     Result<Scenario> scenario = convert::ResolveScenario(plan.PointScenario(i, nullptr));
     // Points were validated before; an unresolvable one counts at the cap.
     const uint64_t run =

@@ -12,6 +12,7 @@ foreach(test
     errors_and_limits_test
     cancel_and_concurrency_test
     sweep_test
+    sweep_size_test
     jobs_test
     server_process_test
     cpu_budget_test
@@ -31,3 +32,20 @@ foreach(test
 endforeach()
 # Writes bad bytes into a job database as another connection would.
 target_link_libraries(service_damaged_rows_test PRIVATE SQLite::SQLite3)
+
+# The axis spacing compiled twice from its source, for baseline x86-64 and, where
+# the machine runs it, for x86-64-v3 with FMA contraction allowed: both must give
+# the correctly rounded values (issue 11: 28 of linear(0.01, 0.2, 100) differed).
+function(add_axis_spacing_test variant)  # ARGN: the variant's compile flags
+  set(target service_axis_spacing_test_${variant})
+  add_executable(${target} axis_spacing_test.cc ${PROJECT_SOURCE_DIR}/server/service/axis_spacing.cc)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/server)
+  target_compile_options(${target} PRIVATE ${SWINGPLATE_WARNINGS} ${ARGN})
+  target_link_libraries(${target} PRIVATE GTest::gtest_main)
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 30 TEST_PREFIX "${variant}."
+                       PROPERTIES LABELS service TIMEOUT 60)
+endfunction()
+add_axis_spacing_test(baseline -march=x86-64)
+if(SWINGPLATE_ARCH STREQUAL "x86-64-v3")
+  add_axis_spacing_test(v3 -march=x86-64-v3 -ffp-contract=fast)
+endif()

@@ -19,9 +19,12 @@ foreach(test
     job_database_test
     job_limits_test
     health_reflection_test
-    call_guard_test)
+    call_guard_test
+    auth_test)
   add_executable(service_${test} ${test}.cc)
   target_link_libraries(service_${test} PRIVATE swingplate_service_test_support GTest::gtest_main)
   target_compile_options(service_${test} PRIVATE ${SWINGPLATE_WARNINGS})
   gtest_discover_tests(service_${test} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS service TIMEOUT 120)
 endforeach()
+# Writes a job database in the schema before owners existed.
+target_link_libraries(service_auth_test PRIVATE SQLite::SQLite3)

@@ -25,7 +25,8 @@ foreach(test
     health_reflection_test
     call_guard_test
     evaluate_cost_test
-    bounded_errors_test)
+    bounded_errors_test
+    auth_test)
   add_executable(service_${test} ${test}.cc)
   target_link_libraries(service_${test} PRIVATE swingplate_service_test_support GTest::gtest_main)
   target_compile_options(service_${test} PRIVATE ${SWINGPLATE_WARNINGS})
@@ -33,6 +34,8 @@ foreach(test
 endforeach()
 # Writes bad bytes into a job database as another connection would.
 target_link_libraries(service_damaged_rows_test PRIVATE SQLite::SQLite3)
+# Writes a job database in the schema before owners existed.
+target_link_libraries(service_auth_test PRIVATE SQLite::SQLite3)
 
 # The axis spacing compiled twice from its source, for baseline x86-64 and, where
 # the machine runs it, for x86-64-v3 with FMA contraction allowed: both must give

@@ -2,6 +2,7 @@
 # the sweep plan. Apart from the service so that the fuzz targets
 # (tests/fuzz) link it without the server, its threads and SQLite.
 add_library(swingplate_request_plan STATIC
+  axis_spacing.cc
   rpc_errors.cc
   service_limits.cc
   sweep_plan.cc
@@ -15,7 +16,6 @@ target_compile_options(swingplate_request_plan PRIVATE ${SWINGPLATE_WARNINGS})
 # their SQLite store. Depends on the converter (proto <-> solver) and the solver.
 add_library(swingplate_service STATIC
   authenticator.cc
-  axis_spacing.cc
   call_guard.cc
   call_log.cc
   column_batch.cc

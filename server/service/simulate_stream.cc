@@ -9,12 +9,14 @@
 #include "convert/scenario_conversion.h"
 #include "service/call_guard.h"
 #include "service/call_log.h"
+#include "service/coarse_clock.h"
 #include "service/column_batch.h"
 #include "service/history_layout.h"
 #include "service/rpc_errors.h"
 #include "service/stop_sink.h"
 #include "service/stream_outlet.h"
 #include "solver/simulation.h"
+#include "solver/work_bound.h"
 
 namespace swingplate::service {
 namespace {
@@ -28,6 +30,10 @@ constexpr uint32_t kMaxBatchSize = 8192;
 // thousand" samples, not tens of messages per millisecond.
 constexpr uint64_t kDefaultBatchBytes = 80 * 1024;
 constexpr uint32_t kMinDefaultBatchSize = 64;
+// Flush interval without max_batch_latency_s: a live view (a chart redrawn at
+// 20-60 frames per second) sees samples within about a frame or three.
+constexpr double kDefaultMaxBatchLatencySeconds = 0.05;
+constexpr double kMaxBatchLatencySeconds = 3600.0;
 
 uint32_t DefaultBatchSize(size_t channels) {
   const uint64_t fit = kDefaultBatchBytes / (sizeof(double) * std::max<size_t>(channels, 1));
@@ -61,23 +67,29 @@ v1::Event ToEventMessage(const Event& e) {
   return m;
 }
 
-// Upper bound of the samples a fixed-step run produces (sample 0, one per
-// step, and a possibly shortened last step); 0 when unknown (adaptive steps).
-uint64_t SampleCountUpperBound(const Scenario& s) {
-  if (s.solver.integrator != IntegratorKind::kRungeKutta4) return 0;
-  return static_cast<uint64_t>(std::ceil(SimulatedTimeBound(s) / s.solver.step)) + 2;
+// The run's sample count as far as the scenario tells it before the run: exact
+// for RK4 with a final time (FixedStepRunSamples), an upper bound for RK4
+// with a semicycle stop, 0 (unknown) for DP45.
+struct KnownLength {
+  uint64_t samples = 0;
+  bool exact = false;
+};
+KnownLength LengthBeforeRun(const Scenario& s) {
+  return {FixedStepRunSamples(s), s.solver.integrator == IntegratorKind::kRungeKutta4 &&
+                                      s.stop.kind == StopCondition::Kind::kFinalTime};
 }
 
 class SimulateCall : public std::enable_shared_from_this<SimulateCall> {
  public:
   SimulateCall(const ServiceEnvironment& env, Scenario scenario, std::string label,
-               HistoryLayout layout, uint32_t batch_size, uint64_t resume_from, bool include_events,
-               std::shared_ptr<Outlet> outlet)
+               HistoryLayout layout, uint32_t batch_size, int64_t max_latency_ns,
+               uint64_t resume_from, bool include_events, std::shared_ptr<Outlet> outlet)
       : env_(env),
         scenario_(std::move(scenario)),
         label_(std::move(label)),
         layout_(std::move(layout)),
         batch_size_(batch_size),
+        max_latency_ns_(max_latency_ns),
         resume_from_(resume_from),
         include_events_(include_events),
         outlet_(std::move(outlet)),
@@ -107,6 +119,7 @@ class SimulateCall : public std::enable_shared_from_this<SimulateCall> {
       if (!stopped_) stopped_ = !call_->OnEvent(event, &events_seen_);
     }
     bool ShouldStop() override {
+      if (!stopped_) stopped_ = !call_->FlushIfDue();
       return stopped_ || call_->outlet_->cancel_flag()->load(std::memory_order_relaxed);
     }
 
@@ -153,8 +166,10 @@ class SimulateCall : public std::enable_shared_from_this<SimulateCall> {
   bool SendHeader() {
     decimation_ = layout_.decimation;
     if (layout_.max_samples > 0) {
-      uint64_t total = SampleCountUpperBound(scenario_);
-      if (total == 0 || DecimatedCount(total, decimation_) > layout_.max_samples) {
+      const KnownLength known = LengthBeforeRun(scenario_);
+      uint64_t total = known.samples;
+      if (!known.exact &&
+          (total == 0 || DecimatedCount(total, decimation_) > layout_.max_samples)) {
         StopSink counter(outlet_->cancel_flag());
         Result<Summary> counted = Simulate(scenario_, &counter);
         if (!counted.ok()) {
@@ -196,8 +211,17 @@ class SimulateCall : public std::enable_shared_from_this<SimulateCall> {
       outcome_ = Outcome::kLimit;
       return false;
     }
+    if (batch_.count() == 0) batch_deadline_ns_ = CoarseNowNanoseconds() + max_latency_ns_;
     batch_.Append(sample);
     return !batch_.full() || EmitBatch(/*force=*/false);
+  }
+
+  // The flush interval: a batch whose oldest sample has waited
+  // max_batch_latency_s leaves before it is full. Polled once per step
+  // (between steps); false ends the run as OnSample's does.
+  bool FlushIfDue() {
+    if (batch_.count() == 0 || CoarseNowNanoseconds() < batch_deadline_ns_) return true;
+    return EmitBatch(/*force=*/false);
   }
 
   bool OnEvent(const Event& event, uint64_t* events_seen) {
@@ -265,6 +289,7 @@ class SimulateCall : public std::enable_shared_from_this<SimulateCall> {
   const std::string label_;
   const HistoryLayout layout_;
   const uint32_t batch_size_;
+  const int64_t max_latency_ns_;
   const uint64_t resume_from_;
   const bool include_events_;
   std::shared_ptr<Outlet> outlet_;
@@ -273,9 +298,10 @@ class SimulateCall : public std::enable_shared_from_this<SimulateCall> {
   ColumnBatch batch_;
   uint32_t decimation_ = 1;
   bool header_sent_ = false;
-  uint64_t next_sample_;      // first decimated sample not yet sent
-  uint64_t sequence_ = 0;     // next batch's sequence number
-  uint64_t events_sent_ = 0;  // events sent in this call
+  uint64_t next_sample_;           // first decimated sample not yet sent
+  uint64_t sequence_ = 0;          // next batch's sequence number
+  uint64_t events_sent_ = 0;       // events sent in this call
+  int64_t batch_deadline_ns_ = 0;  // CoarseNowNanoseconds() by which batch_ leaves
   Outcome outcome_ = Outcome::kRunning;
 };
 
@@ -294,6 +320,11 @@ void BeginSimulate(const v1::SimulateRequest& request, const ServiceEnvironment&
       request.batch_size() == 0 ? DefaultBatchSize(layout.channels.size()) : request.batch_size();
   if (batch_size > kMaxBatchSize) {
     violations.Add("batch_size", "must be in 1.." + std::to_string(kMaxBatchSize));
+  }
+  const double latency_s = request.max_batch_latency_s() == 0 ? kDefaultMaxBatchLatencySeconds
+                                                              : request.max_batch_latency_s();
+  if (!(latency_s >= 0 && latency_s <= kMaxBatchLatencySeconds)) {
+    violations.Add("max_batch_latency_s", "must be in 0..3600 s (0: the default, 0.05 s)");
   }
   if (!violations.empty()) {
     outlet->Close(violations.ToStatus());
@@ -319,7 +350,8 @@ void BeginSimulate(const v1::SimulateRequest& request, const ServiceEnvironment&
   });
   auto call = std::make_shared<SimulateCall>(
       env, std::move(scenario).value(), request.scenario().label(), std::move(layout), batch_size,
-      request.resume_from_sample(), request.include_events(), outlet);
+      static_cast<int64_t>(std::llround(latency_s * 1e9)), request.resume_from_sample(),
+      request.include_events(), outlet);
   call->Schedule();
 }
 

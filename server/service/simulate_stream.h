@@ -11,11 +11,21 @@
 // (recompute-and-skip: the solver is deterministic, so the continuation is
 // bit-identical). resume_from_sample uses the same skipping.
 //
+// A batch leaves when it holds `batch_size` samples or when its oldest
+// sample has waited max_batch_latency_s of wall time (default 0.05 s; checked
+// between steps with a coarse clock, see coarse_clock.h), whichever is first:
+// a fast run sends full batches, a slow one shows its samples at once. Only
+// the batch boundaries depend on the clock, never the samples or their
+// indices, so resume and parks stay bit-identical.
+//
 // Events (include_events) are sent when the solver reports them, so an event
 // precedes the batch holding its step; on resume only events at or after the
 // first resumed sample's step are sent. With max_samples the effective
-// decimation needs the run's sample count; when it is not known in advance
-// (semicycle stops, adaptive steps) a silent counting run precedes the stream.
+// decimation needs the run's sample count: for RK4 with a final time it is
+// known before the run (FixedStepRunSamples, solver/work_bound.h), and so it
+// is when the RK4 bound already keeps within max_samples; otherwise
+// (semicycle stops that may need a raise, DP45) a silent counting run
+// precedes the stream.
 //
 // Thread safety: Start() is called from the gRPC handler; the call's state is
 // then touched by one worker task at a time.

@@ -11,6 +11,7 @@
 #include "solver/equilibrium.h"
 #include "solver/integrators.h"
 #include "solver/member_force_analysis.h"
+#include "solver/work_bound.h"
 
 namespace swingplate {
 
@@ -256,7 +257,7 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
         summary.failure_time = t;
         break;
       }
-      if (t >= t_limit - 1e-12 * nominal_step) {
+      if (ReachedTimeLimit(t, t_limit, nominal_step)) {
         if (stop.kind != StopCondition::Kind::kFinalTime) {
           summary.status = RunStatus::kTimeLimit;
           summary.message =
@@ -337,7 +338,7 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
       ++n;
       // Fixed steps: t = n h exactly (no drift from summing h); adaptive or a
       // shortened last step: accumulate.
-      t = (!adaptive && step == opt.step) ? static_cast<double>(n) * opt.step : t + step;
+      t = TimeAfterStep(!adaptive, n, t, step, opt.step);
       FillSample(p, t, y, eom.last(), &sample);
       if (sink) sink->OnSample(n, sample);
       max_energy_error = std::max(max_energy_error, std::abs(sample[kEnergyBalance] - energy0));

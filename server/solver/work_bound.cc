@@ -52,4 +52,39 @@ RunWork WorstCaseWork(const Scenario& s) {
   return w;
 }
 
+std::uint64_t FixedStepRunSamples(const Scenario& s) {
+  const SolverOptions& o = s.solver;
+  if (o.integrator != IntegratorKind::kRungeKutta4 || !(o.step > 0.0)) return 0;
+  const double h = o.step, limit = SimulatedTimeLimit(s);
+  // Full steps are taken at n = 0, 1, ... while t = n h is short of the
+  // limit by at least h: monotone in n (n h rounds monotonically), so the
+  // first n where that fails is found by bisection.
+  const auto full_step_at = [&](std::uint64_t n) {
+    const double t = static_cast<double>(n) * h;
+    return !ReachedTimeLimit(t, limit, h) && h <= limit - t;
+  };
+  std::uint64_t lo = 0,
+                hi = std::min(SaturatingAdd(SaturatingCeil(limit / h), 2), o.max_step_attempts);
+  if (full_step_at(hi)) return SaturatingAdd(hi, 1);  // the budget ends the run first
+  while (lo < hi) {  // invariant: full_step_at(n) for n < lo, not at hi
+    const std::uint64_t mid = lo + (hi - lo) / 2;
+    if (full_step_at(mid)) {
+      lo = mid + 1;
+    } else {
+      hi = mid;
+    }
+  }
+  // `lo` full steps taken, t = lo h; then the shortened last step(s) as the
+  // loop takes them (one, or two when t + step rounds just short of T).
+  long n = static_cast<long>(lo);
+  double t = static_cast<double>(n) * h;
+  for (int tail = 0; tail < 8 && !ReachedTimeLimit(t, limit, h); ++tail) {
+    if (static_cast<std::uint64_t>(n) >= o.max_step_attempts) break;
+    const double step = std::min(h, limit - t);
+    ++n;
+    t = TimeAfterStep(true, n, t, step, h);
+  }
+  return static_cast<std::uint64_t>(n) + 1;
+}
+
 }  // namespace swingplate

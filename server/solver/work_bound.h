@@ -40,6 +40,25 @@ double SimulatedTimeLimit(const Scenario& scenario);
 
 RunWork WorstCaseWork(const Scenario& scenario);
 
+// The run loop's time arithmetic (simulation.cc uses these; the sample count
+// below relies on them, so the two cannot drift apart). The run ends once t is
+// within 1e-12 steps of the time limit; a step is min(h, t_limit - t); after a
+// full fixed step t = n h exactly (no drift from summing h), otherwise t + step.
+inline bool ReachedTimeLimit(double t, double t_limit, double nominal_step) {
+  return t >= t_limit - 1e-12 * nominal_step;
+}
+inline double TimeAfterStep(bool fixed_step, long n, double t, double step, double h) {
+  return fixed_step && step == h ? static_cast<double>(n) * h : t + step;
+}
+
+// The samples (1 + steps) an RK4 run delivers if it runs to its time limit
+// (final_time or max_time) or its step budget: exact, found without running
+// it (a search over n for the last full step, then the loop's own arithmetic
+// for the shortened last one). A run that ends sooner (a semicycle stop,
+// locking, cancellation) delivers fewer. 0 for DP45, whose steps are known
+// only by taking them.
+std::uint64_t FixedStepRunSamples(const Scenario& scenario);
+
 // ceil(x) as an integer, saturated: UINT64_MAX for x >= 2^64, +inf or NaN;
 // 0 for x <= 0.
 std::uint64_t SaturatingCeil(double x);

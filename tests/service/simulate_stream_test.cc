@@ -169,6 +169,39 @@ TEST_F(SimulateTest, MaxSamplesRaisesDecimation) {
   ExpectColumnsMatch(stream.Columns(), {kPhi1Dot}, reference, k, 0);
 }
 
+// RK4 with a final time: the run's length is known before it runs
+// (FixedStepRunSamples), so no counting run precedes the stream; k and the
+// samples are those of the rule applied to the run's actual length.
+TEST_F(SimulateTest, MaxSamplesOfAFinalTimeRunFollowTheRuleWithoutACountingRun) {
+  struct Case {
+    double final_time_s, step_s;
+    uint64_t max_samples;
+    uint32_t decimation;
+  };
+  for (const Case& c : {Case{0.3, 1e-3, 100, 1}, Case{1.0, 7e-4, 37, 1}, Case{0.5, 3e-4, 1000, 3},
+                        Case{0.2, 1e-3, 201, 1}, Case{0.2, 1e-3, 200, 1}}) {
+    v1::SimulateRequest request;
+    *request.mutable_scenario() = ScenarioMessage(c.final_time_s);
+    request.mutable_scenario()->mutable_model()->set_friction_radius_m(0);  // runs to the end
+    request.mutable_scenario()->mutable_solver()->set_step_s(c.step_s);
+    request.mutable_history()->add_channels("phi1");
+    request.mutable_history()->add_channels("t");
+    request.mutable_history()->set_max_samples(c.max_samples);
+    request.mutable_history()->set_decimation(c.decimation);
+    request.set_batch_size(16);
+    const StreamRecord stream = ReadSimulate(server_->sim(), request);
+    ASSERT_TRUE(stream.status.ok()) << stream.status.error_message();
+    const ReferenceRun reference = RunInLibrary(request.scenario());
+    ASSERT_EQ(reference.summary.status, RunStatus::kOk);
+    const uint64_t total = reference.samples.size();
+    const uint64_t k = std::max<uint64_t>(c.decimation, (total - 1) / c.max_samples + 1);
+    EXPECT_EQ(stream.header->decimation(), k) << c.final_time_s << " s, h = " << c.step_s;
+    EXPECT_LE(stream.SampleCount(), c.max_samples);
+    EXPECT_EQ(stream.SampleCount(), (total - 1) / k + 1);
+    ExpectColumnsMatch(stream.Columns(), {kPhi1, kTime}, reference, k, 0);
+  }
+}
+
 TEST_F(SimulateTest, ResumeFromSampleSendsExactlyTheRest) {
   v1::SimulateRequest request;
   *request.mutable_scenario() = ScenarioMessage(0.3);

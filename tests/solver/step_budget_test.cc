@@ -134,6 +134,31 @@ TEST(WorstCaseWork, Rk4BoundIsNeverBelowTheStepsTaken) {
   }
 }
 
+TEST(FixedStepRunSamples, EqualsTheSamplesOfTheRun) {
+  // Random end times and steps, exact multiples of h among them, long runs
+  // (n h rounding drifts from T), and a budget that ends the run first.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> steps(1.0, 400.0), h(1e-5, 1e-3);
+  RecordingSink sink;
+  for (int trial = 0; trial < 60; ++trial) {
+    Scenario s = PaperScenario(Preset::kPaperReproduction, 5e8, 0.0, 0.0);
+    for (HingeParameters& hinge : s.parameters.hinges) hinge.friction_radius = 0.0;  // no locking
+    s.solver.step = trial % 5 == 0 ? 1e-3 : h(rng);
+    s.stop.kind = StopCondition::Kind::kFinalTime;
+    s.stop.final_time = trial % 3 == 0 ? s.solver.step * (trial + 1) : s.solver.step * steps(rng);
+    if (trial % 5 == 0) s.stop.final_time = 0.001 * (trial + 7);  // 0.007, 0.012, ...: rounded
+    if (trial % 7 == 0) s.solver.max_step_attempts = 5;
+    sink.samples.clear();
+    const Result<Summary> out = Simulate(s, &sink);
+    ASSERT_TRUE(out.ok());
+    EXPECT_EQ(FixedStepRunSamples(s), sink.samples.size())
+        << "T = " << s.stop.final_time << ", h = " << s.solver.step;
+  }
+  Scenario dp45 = PaperScenario(Preset::kPaperReproduction, 5e8, 0.0, 0.0);
+  dp45.solver.integrator = IntegratorKind::kDormandPrince45;
+  EXPECT_EQ(FixedStepRunSamples(dp45), 0u);
+}
+
 TEST(WorstCaseWork, Dp45IsBoundedByItsBudgetOnly) {
   Scenario s = PaperScenario(Preset::kPaperReproduction, 5e8, 0.0, 0.0);
   s.solver.integrator = IntegratorKind::kDormandPrince45;

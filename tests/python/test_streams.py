@@ -9,7 +9,7 @@ from conftest import ITEM3, PAPER, start_server
 
 def test_stream_yields_contiguous_batches_equal_to_simulate(client):
     full = client.simulate(ITEM3)
-    stream = client.stream(ITEM3, batch_size=128)
+    stream = client.stream(ITEM3, batch_size=128, max_batch_latency_s=3600)  # only full batches
     batches = list(stream)
     assert stream.header is not None and stream.channels == full.channels
     assert [b.first_sample for b in batches] == list(range(0, full.samples, 128))
@@ -40,7 +40,8 @@ def test_broken_off_stream_continues_where_it_stopped(client):
         if len(received) == 3:
             break  # the client goes away (the call is cancelled)
     assert first.summary is None
-    second = client.stream(ITEM3, channels=["t", "N2"], batch_size=64, resume_from_sample=3 * 64)
+    got = sum(r.shape[1] for r in received)  # 3 x 64 unless the flush interval sent one early
+    second = client.stream(ITEM3, channels=["t", "N2"], batch_size=64, resume_from_sample=got)
     received += [b.data for b in second]
     np.testing.assert_array_equal(np.concatenate(received, axis=1), full.matrix)
 

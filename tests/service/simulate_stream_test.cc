@@ -91,6 +91,7 @@ TEST_F(SimulateTest, BatchesAreNumberedAndContiguous) {
   v1::SimulateRequest request;
   *request.mutable_scenario() = ScenarioMessage(0.1);
   request.set_batch_size(7);
+  request.set_max_batch_latency_s(3600);  // full batches even on a loaded machine
   const StreamRecord stream = ReadSimulate(server_->sim(), request);
   ASSERT_TRUE(stream.status.ok()) << stream.status.error_message();
   const ReferenceRun reference = RunInLibrary(request.scenario());
@@ -115,6 +116,7 @@ TEST_F(SimulateTest, DefaultBatchHoldsEightyKibibytesOfData) {
   *request.mutable_scenario() =
       ScenarioMessage(9.0);  // 9001 samples: more than one batch each time
   request.mutable_scenario()->mutable_model()->set_friction_radius_m(0);  // no sticking before 9 s
+  request.set_max_batch_latency_s(3600);  // 8192 steps can take longer than the 50 ms default
   for (const auto& [channels, expected] :
        {std::pair<int, uint32_t>{0, 262}, {1, 8192}, {20, 512}}) {
     request.mutable_history()->clear_channels();

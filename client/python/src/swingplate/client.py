@@ -130,9 +130,10 @@ class Client:
     # -- one scenario ------------------------------------------------------
     def _simulate_request(self, scenario: ScenarioLike, channels: Optional[Sequence[str]], decimation: int,
                           max_samples: int, events: bool, batch_size: int,
-                          resume_from_sample: int) -> service_pb2.SimulateRequest:
+                          resume_from_sample: int, max_batch_latency_s: float = 0.0) -> service_pb2.SimulateRequest:
         request = service_pb2.SimulateRequest(scenario=to_scenario(scenario), include_events=events,
-                                              batch_size=batch_size, resume_from_sample=resume_from_sample)
+                                              batch_size=batch_size, resume_from_sample=resume_from_sample,
+                                              max_batch_latency_s=max_batch_latency_s)
         request.history.decimation = decimation
         request.history.max_samples = max_samples
         if channels:
@@ -141,12 +142,14 @@ class Client:
 
     def stream(self, scenario: ScenarioLike, *, channels: Optional[Sequence[str]] = None, decimation: int = 0,
                max_samples: int = 0, events: bool = False, batch_size: int = 0, resume_from_sample: int = 0,
-               resume: bool = True) -> SimulationStream:
+               resume: bool = True, max_batch_latency_s: float = 0.0) -> SimulationStream:
         """The Simulate stream: iterate for Batch objects as they arrive
         (batch["N2"] is a numpy array); .header, .events, .summary are set as
-        they arrive. A dropped connection is resumed from the next sample."""
+        they arrive. A dropped connection is resumed from the next sample.
+        A batch leaves when it holds batch_size samples or its oldest sample
+        has waited max_batch_latency_s (0: the server's default, 0.05 s)."""
         request = self._simulate_request(scenario, channels, decimation, max_samples, events, batch_size,
-                                         resume_from_sample)
+                                         resume_from_sample, max_batch_latency_s)
         return SimulationStream(self.channel, self._simulation_stub, request, timeout=self.stream_timeout,
                                 resume=resume, max_attempts=self.max_attempts)
 

@@ -14,6 +14,9 @@ option(SWINGPLATE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SWINGPLATE_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
 # The solver alone (Eigen only): no protobuf, gRPC, SQLite or CLI11 needed.
 option(SWINGPLATE_SOLVER_ONLY "Build only the solver library, its tests and benchmarks" OFF)
+# libFuzzer targets (tests/fuzz) with ASan and UBSan; needs clang
+# (scripts/fuzz.sh configures build-fuzz/ with clang++-14).
+option(SWINGPLATE_FUZZ "Build the libFuzzer targets; every target instrumented" OFF)
 
 # The solver's hot loop (dense 12x6 products, eq 14) profits from AVX2/FMA.
 # Default: x86-64-v3 when the configuring machine runs it; -DSWINGPLATE_ARCH=
@@ -37,6 +40,19 @@ if(SWINGPLATE_ARCH)
 endif()
 message(STATUS "swingplate: -march=${SWINGPLATE_ARCH}")
 
+if(SWINGPLATE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SWINGPLATE_FUZZ needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14)")
+  endif()
+  # Every library the targets link gets coverage feedback and the sanitizers;
+  # the targets add -fsanitize=fuzzer (libFuzzer's main) at link time.
+  set(SWINGPLATE_FUZZ_SANITIZERS -fsanitize=address,undefined,float-cast-overflow
+                                 -fno-sanitize-recover=all)
+  add_compile_options(-fsanitize=fuzzer-no-link ${SWINGPLATE_FUZZ_SANITIZERS}
+                      -fno-omit-frame-pointer -g)
+  add_link_options(${SWINGPLATE_FUZZ_SANITIZERS})
+endif()
+
 # Warnings for the project's own code only (generated protobuf code and system
 # headers are compiled without them).
 set(SWINGPLATE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
@@ -59,6 +75,9 @@ else()
   add_subdirectory(client)
 endif()
 
+if(SWINGPLATE_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 if(SWINGPLATE_BUILD_TESTS)
   find_package(GTest REQUIRED)
   enable_testing()

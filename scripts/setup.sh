@@ -7,6 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 PACKAGES=(
   build-essential cmake ninja-build ccache pkg-config git
+  clang-14 libclang-rt-14-dev
   libeigen3-dev libcli11-dev libsqlite3-dev sqlite3
   libgrpc++-dev protobuf-compiler-grpc protobuf-compiler libprotobuf-dev grpc-proto
   libcpp-httplib-dev

@@ -1,3 +1,16 @@
+# What checks a request before any work: the limits, the error statuses and
+# the sweep plan. Apart from the service so that the fuzz targets
+# (tests/fuzz) link it without the server, its threads and SQLite.
+add_library(swingplate_request_plan STATIC
+  rpc_errors.cc
+  service_limits.cc
+  sweep_plan.cc
+)
+target_include_directories(swingplate_request_plan PUBLIC ${PROJECT_SOURCE_DIR}/server)
+target_link_libraries(swingplate_request_plan
+  PUBLIC swingplate_convert swingplate_solver swingplate_proto swingplate_text gRPC::grpc++)
+target_compile_options(swingplate_request_plan PRIVATE ${SWINGPLATE_WARNINGS})
+
 # The gRPC service layer: handlers, worker pool, streaming, sweeps, jobs and
 # their SQLite store. Depends on the converter (proto <-> solver) and the solver.
 add_library(swingplate_service STATIC
@@ -16,21 +29,19 @@ add_library(swingplate_service STATIC
   parse_failure_interceptor.cc
   point_runner.cc
   reflection_service.cc
-  rpc_errors.cc
   scenario_run.cc
   server.cc
-  service_limits.cc
   simulate_stream.cc
   simulation_service.cc
   sqlite_job_store.cc
-  sweep_plan.cc
   sweep_stream.cc
   task_window.cc
   worker_pool.cc
 )
 target_include_directories(swingplate_service PUBLIC ${PROJECT_SOURCE_DIR}/server)
 target_link_libraries(swingplate_service
-  PUBLIC swingplate_convert swingplate_solver swingplate_proto swingplate_health_proto
+  PUBLIC swingplate_request_plan swingplate_convert swingplate_solver swingplate_proto
+         swingplate_health_proto
          swingplate_reflection_proto swingplate_text gRPC::grpc++ Threads::Threads
   PRIVATE swingplate_api_descriptor_set SQLite::SQLite3)
 target_compile_options(swingplate_service PRIVATE ${SWINGPLATE_WARNINGS})

@@ -1,7 +1,9 @@
 # Code shared by the server's libraries, its tools and the clients that depends
 # on neither the solver nor gRPC: the error values, bounded excerpts of client
-# text, the paper's reported figures and the comparison report.
+# text, the paper's reported figures and the comparison report, the annotated
+# mutex (sync/).
 # Include root: common/ ("status/status.h", "text/excerpt.h", "paper/...").
 add_subdirectory(status)
 add_subdirectory(text)
+add_subdirectory(sync)
 add_subdirectory(paper)

@@ -42,6 +42,6 @@ target_include_directories(swingplate_service PUBLIC ${PROJECT_SOURCE_DIR}/serve
 target_link_libraries(swingplate_service
   PUBLIC swingplate_request_plan swingplate_convert swingplate_solver swingplate_proto
          swingplate_health_proto
-         swingplate_reflection_proto swingplate_text gRPC::grpc++ Threads::Threads
+         swingplate_reflection_proto swingplate_text swingplate_sync gRPC::grpc++ Threads::Threads
   PRIVATE swingplate_api_descriptor_set SQLite::SQLite3)
 target_compile_options(swingplate_service PRIVATE ${SWINGPLATE_WARNINGS})

@@ -19,6 +19,7 @@
 #include "service/rpc_errors.h"
 #include "service/scenario_run.h"
 #include "service/task_window.h"
+#include "sync/mutex.h"
 
 namespace swingplate::service {
 namespace {
@@ -60,7 +61,7 @@ class EvaluateReactor final : public grpc::ServerUnaryReactor {
       return FinishWith(s);
     }
     {
-      std::lock_guard<std::mutex> lock(window_mu_);
+      MutexLock lock(&window_mu_);
       window_ = window;
     }
     window->Pump();  // may finish the call: no member access after this
@@ -92,7 +93,7 @@ class EvaluateReactor final : public grpc::ServerUnaryReactor {
   // runs in flight have returned.
   void Fail(grpc::Status status) {
     {
-      std::lock_guard<std::mutex> lock(window_mu_);
+      MutexLock lock(&window_mu_);
       if (failure_.ok()) failure_ = std::move(status);
     }
     StopRuns();
@@ -102,7 +103,7 @@ class EvaluateReactor final : public grpc::ServerUnaryReactor {
     stop_.store(true);
     std::shared_ptr<TaskWindow> window;
     {
-      std::lock_guard<std::mutex> lock(window_mu_);
+      MutexLock lock(&window_mu_);
       window = window_;
     }
     if (window) window->Stop();
@@ -218,7 +219,7 @@ class EvaluateReactor final : public grpc::ServerUnaryReactor {
   void Complete(bool stopped) {
     grpc::Status failure;
     {
-      std::lock_guard<std::mutex> lock(window_mu_);
+      MutexLock lock(&window_mu_);
       failure = failure_;
     }
     if (!failure.ok()) return FinishWith(std::move(failure));
@@ -282,9 +283,9 @@ class EvaluateReactor final : public grpc::ServerUnaryReactor {
   std::vector<RunSpec> runs_;
   std::vector<DerivativePlan> derivatives_;
   std::vector<size_t> base_runs_;  // per scenario: its unperturbed run
-  std::mutex window_mu_;           // guards window_ and failure_
-  std::shared_ptr<TaskWindow> window_;
-  grpc::Status failure_;  // the first run that threw
+  Mutex window_mu_;
+  std::shared_ptr<TaskWindow> window_ GUARDED_BY(window_mu_);
+  grpc::Status failure_ GUARDED_BY(window_mu_);  // the first run that threw
   grpc::Status status_;
 };
 

@@ -27,14 +27,14 @@ class HealthWatcher final : public grpc::ServerWriteReactor<HealthCheckResponse>
   const std::string& service() const { return service_; }
 
   // Only the latest unsent status is kept: a watcher wants the current state.
-  Action DecideSend(HealthService::ServingStatus status) {
-    std::lock_guard<std::mutex> lock(mu_);
+  Action DecideSend(HealthService::ServingStatus status) EXCLUDES(mu_) {
+    MutexLock lock(&mu_);
     pending_ = status;
     return writing_ ? Action::kNone : NextLocked();
   }
 
-  Action DecideEnd() {
-    std::lock_guard<std::mutex> lock(mu_);
+  Action DecideEnd() EXCLUDES(mu_) {
+    MutexLock lock(&mu_);
     end_ = true;
     return writing_ ? Action::kNone : NextLocked();
   }
@@ -46,10 +46,10 @@ class HealthWatcher final : public grpc::ServerWriteReactor<HealthCheckResponse>
     }
   }
 
-  void OnWriteDone(bool ok) override {
+  void OnWriteDone(bool ok) override EXCLUDES(mu_) {
     Action action = Action::kNone;
     {
-      std::lock_guard<std::mutex> lock(mu_);
+      MutexLock lock(&mu_);
       writing_ = false;
       if (!ok) end_ = true;
       action = NextLocked();
@@ -65,7 +65,7 @@ class HealthWatcher final : public grpc::ServerWriteReactor<HealthCheckResponse>
   }
 
  private:
-  Action NextLocked() {
+  Action NextLocked() REQUIRES(mu_) {
     if (finished_) return Action::kNone;
     if (end_) {
       finished_ = true;
@@ -80,11 +80,12 @@ class HealthWatcher final : public grpc::ServerWriteReactor<HealthCheckResponse>
 
   HealthService* const owner_;
   const std::string service_;
-  std::mutex mu_;
-  std::optional<HealthService::ServingStatus> pending_;
-  bool writing_ = false;
-  bool end_ = false;
-  bool finished_ = false;
+  Mutex mu_;
+  std::optional<HealthService::ServingStatus> pending_ GUARDED_BY(mu_);
+  bool writing_ GUARDED_BY(mu_) = false;
+  bool end_ GUARDED_BY(mu_) = false;
+  bool finished_ GUARDED_BY(mu_) = false;
+  // Set under mu_ by NextLocked, then read by the one write it started.
   HealthCheckResponse response_;
 };
 
@@ -104,14 +105,14 @@ HealthService::ServingStatus HealthService::StatusLocked(std::string_view servic
 }
 
 HealthService::ServingStatus HealthService::Status(std::string_view service) const {
-  std::lock_guard<std::mutex> lock(mu_);
+  MutexLock lock(&mu_);
   return StatusLocked(service);
 }
 
 void HealthService::SetServing(std::string_view service, bool serving) {
   Decisions decisions;
   {
-    std::lock_guard<std::mutex> lock(mu_);
+    MutexLock lock(&mu_);
     if (shut_down_) return;
     const ServingStatus status =
         serving ? HealthCheckResponse::SERVING : HealthCheckResponse::NOT_SERVING;
@@ -128,7 +129,7 @@ void HealthService::SetServing(std::string_view service, bool serving) {
 void HealthService::SetAllServing(bool serving) {
   std::vector<std::string> names;
   {
-    std::lock_guard<std::mutex> lock(mu_);
+    MutexLock lock(&mu_);
     for (const auto& [name, status] : statuses_) names.push_back(name);
   }
   for (const std::string& name : names) SetServing(name, serving);
@@ -136,14 +137,14 @@ void HealthService::SetAllServing(bool serving) {
 
 void HealthService::Shutdown() {
   SetAllServing(false);
-  std::lock_guard<std::mutex> lock(mu_);
+  MutexLock lock(&mu_);
   shut_down_ = true;
 }
 
 void HealthService::EndWatches() {
   Decisions decisions;
   {
-    std::lock_guard<std::mutex> lock(mu_);
+    MutexLock lock(&mu_);
     watches_ended_ = true;
     for (HealthWatcher* w : watchers_) decisions.emplace_back(w, w->DecideEnd());
   }
@@ -151,7 +152,7 @@ void HealthService::EndWatches() {
 }
 
 void HealthService::Unregister(HealthWatcher* watcher) {
-  std::lock_guard<std::mutex> lock(mu_);
+  MutexLock lock(&mu_);
   watchers_.erase(watcher);
 }
 
@@ -178,7 +179,7 @@ grpc::ServerWriteReactor<HealthCheckResponse>* HealthService::Watch(
     auto* watcher = new HealthWatcher(this, request->service());
     HealthWatcher::Action action = HealthWatcher::Action::kNone;
     {
-      std::lock_guard<std::mutex> lock(mu_);
+      MutexLock lock(&mu_);
       watchers_.insert(watcher);
       action = watches_ended_ ? watcher->DecideEnd()
                               : watcher->DecideSend(StatusLocked(request->service()));

@@ -24,12 +24,12 @@
 #pragma once
 
 #include <map>
-#include <mutex>
 #include <set>
 #include <string>
 #include <string_view>
 
 #include "grpc/health/v1/health.grpc.pb.h"
+#include "sync/mutex.h"
 
 namespace swingplate::service {
 
@@ -45,16 +45,16 @@ class HealthService final : public grpc::health::v1::Health::CallbackService {
 
   // Registers `service` ("" = the whole server) if new and sets its status;
   // watchers of that name are told. Ignored after Shutdown().
-  void SetServing(std::string_view service, bool serving);
+  void SetServing(std::string_view service, bool serving) EXCLUDES(mu_);
   // SetServing() for every registered name.
-  void SetAllServing(bool serving);
+  void SetAllServing(bool serving) EXCLUDES(mu_);
   // The status Check would report; SERVICE_UNKNOWN for an unregistered name.
-  ServingStatus Status(std::string_view service) const;
+  ServingStatus Status(std::string_view service) const EXCLUDES(mu_);
 
   // Every status NOT_SERVING from now on.
-  void Shutdown();
+  void Shutdown() EXCLUDES(mu_);
   // Ends every open Watch stream (UNAVAILABLE); later Watch calls end at once.
-  void EndWatches();
+  void EndWatches() EXCLUDES(mu_);
 
   grpc::ServerUnaryReactor* Check(grpc::CallbackServerContext* context,
                                   const grpc::health::v1::HealthCheckRequest* request,
@@ -65,15 +65,15 @@ class HealthService final : public grpc::health::v1::Health::CallbackService {
 
  private:
   friend class HealthWatcher;
-  ServingStatus StatusLocked(std::string_view service) const;
-  void SetLocked(const std::string& service, ServingStatus status);
-  void Unregister(HealthWatcher* watcher);
+  ServingStatus StatusLocked(std::string_view service) const REQUIRES(mu_);
+  void SetLocked(const std::string& service, ServingStatus status) REQUIRES(mu_);
+  void Unregister(HealthWatcher* watcher) EXCLUDES(mu_);
 
-  mutable std::mutex mu_;
-  std::map<std::string, ServingStatus, std::less<>> statuses_;
-  std::set<HealthWatcher*> watchers_;
-  bool shut_down_ = false;
-  bool watches_ended_ = false;
+  mutable Mutex mu_;
+  std::map<std::string, ServingStatus, std::less<>> statuses_ GUARDED_BY(mu_);
+  std::set<HealthWatcher*> watchers_ GUARDED_BY(mu_);
+  bool shut_down_ GUARDED_BY(mu_) = false;
+  bool watches_ended_ GUARDED_BY(mu_) = false;
 };
 
 }  // namespace swingplate::service

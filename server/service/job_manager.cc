@@ -31,9 +31,9 @@ double UnixNow() {
 }
 
 std::string NewJobId() {
-  static std::mutex mu;
+  static Mutex mu;
   static std::mt19937_64 rng{std::random_device{}()};
-  std::lock_guard<std::mutex> lock(mu);
+  MutexLock lock(&mu);
   char buf[24];
   std::snprintf(buf, sizeof buf, "job-%016llx", static_cast<unsigned long long>(rng()));
   return buf;
@@ -86,15 +86,15 @@ struct JobManager::RunningJob {
   const uint64_t bound;              // bytes it may store (job_cost.h)
   const Clock::time_point deadline;  // max_job_wall_s
   std::atomic<bool> stop{false};
-  std::shared_ptr<TaskWindow> window;
+  std::shared_ptr<TaskWindow> window GUARDED_BY(mu);
 
-  std::mutex mu;  // guards the fields below and orders this job's store writes
-  v1::Job job;
-  uint64_t done;
-  uint64_t stored;  // bytes stored so far
-  std::string error;
-  bool cancelled = false;
-  bool paused = false;
+  Mutex mu;  // guards the fields below and orders this job's store writes
+  v1::Job job GUARDED_BY(mu);
+  uint64_t done GUARDED_BY(mu);
+  uint64_t stored GUARDED_BY(mu);  // bytes stored so far
+  std::string error GUARDED_BY(mu);
+  bool cancelled GUARDED_BY(mu) = false;
+  bool paused GUARDED_BY(mu) = false;
 };
 
 JobManager::JobManager(JobStore* store, const ServiceEnvironment* env) : store_(store), env_(env) {
@@ -111,24 +111,25 @@ JobManager::Clock::time_point JobManager::WallDeadline(double elapsed_before_s) 
 }
 
 void JobManager::Housekeep() {
-  std::unique_lock<std::mutex> lock(mu_);
+  mu_.Lock();
   while (!paused_) {
     Clock::time_point next = Clock::now() + kHousekeepingPeriod;
     for (const auto& [id, job] : running_) {
       if (!job->stop.load()) next = std::min(next, job->deadline);
     }
-    housekeeping_cv_.wait_until(lock, next);
-    if (paused_) return;
-    lock.unlock();
+    housekeeping_cv_.WaitUntil(&mu_, next);
+    if (paused_) break;
+    mu_.Unlock();
     ExpireOverdue(Clock::now());
-    lock.lock();
+    mu_.Lock();
   }
+  mu_.Unlock();
 }
 
 void JobManager::ExpireOverdue(Clock::time_point now) {
   std::vector<std::shared_ptr<RunningJob>> overdue;
   {
-    std::lock_guard<std::mutex> lock(mu_);
+    MutexLock lock(&mu_);
     for (const auto& [id, job] : running_) {
       if (job->deadline <= now && !job->stop.load()) overdue.push_back(job);
     }
@@ -136,7 +137,7 @@ void JobManager::ExpireOverdue(Clock::time_point now) {
   for (const std::shared_ptr<RunningJob>& job : overdue) {
     std::shared_ptr<TaskWindow> window;
     {
-      std::lock_guard<std::mutex> lock(job->mu);
+      MutexLock lock(&job->mu);
       if (job->cancelled || job->paused || job->stop.load()) continue;
       // Finished() turns the job FAILED with this error; the points stored
       // before are kept, the ones running now are stopped within a step.
@@ -166,9 +167,9 @@ grpc::Status JobManager::CheckStoreQuota(const JobCost& cost) {
   if (!stored.ok()) return FromStore(stored.status());
   uint64_t reserved = 0;  // what running jobs may still add
   {
-    std::lock_guard<std::mutex> lock(mu_);
+    MutexLock lock(&mu_);
     for (const auto& [id, job] : running_) {
-      std::lock_guard<std::mutex> job_lock(job->mu);
+      MutexLock job_lock(&job->mu);
       if (job->bound > job->stored) reserved = SaturatingAdd(reserved, job->bound - job->stored);
     }
   }
@@ -206,9 +207,9 @@ grpc::Status JobManager::Submit(const v1::SubmitJobRequest& request, v1::Job* jo
   JobCost cost;
   if (grpc::Status s = Validate(request, &plan, &cost); !s.ok()) return s;
 
-  std::lock_guard<std::mutex> submit_lock(submit_mu_);
+  MutexLock submit_lock(&submit_mu_);
   {
-    std::lock_guard<std::mutex> lock(mu_);
+    MutexLock lock(&mu_);
     if (paused_) return grpc::Status(grpc::StatusCode::UNAVAILABLE, "server is shutting down");
     if (running_.size() >= env_->limits.max_concurrent_jobs) {
       return ResourceExhausted("max_concurrent_jobs",
@@ -265,20 +266,23 @@ Status JobManager::Start(const StoredJob& stored) {
   auto running =
       std::make_shared<RunningJob>(std::move(plan), std::move(options), job, done_before,
                                    cost.bytes, *bytes, WallDeadline(job.progress().elapsed_s()));
-  running->job.mutable_progress()->CopyFrom(running->clock.Make(done_before));
-  if (Status st = store_->UpdateJob(running->job); !st.ok()) return st;
   {
-    std::lock_guard<std::mutex> lock(mu_);
+    MutexLock lock(&running->mu);  // not shared yet; the analysis wants it
+    running->job.mutable_progress()->CopyFrom(running->clock.Make(done_before));
+    if (Status st = store_->UpdateJob(running->job); !st.ok()) return st;
+  }
+  {
+    MutexLock lock(&mu_);
     if (paused_) return Status::Ok();  // stays RUNNING in the store; resumes next start
     running_[job.job_id()] = running;
   }
-  housekeeping_cv_.notify_all();  // a new deadline
+  housekeeping_cv_.NotifyAll();  // a new deadline
   std::shared_ptr<TaskWindow> window = TaskWindow::Create(
       env_->pool, std::move(pending), env_->pool->size() + 1,
       [this, running](uint64_t i) { RunJobPoint(running, i); },
       [this, running](bool stopped) { Finished(running, stopped); });
   {
-    std::lock_guard<std::mutex> lock(running->mu);
+    MutexLock lock(&running->mu);
     running->window = window;
   }
   window->Pump();
@@ -295,7 +299,7 @@ void JobManager::RunJobPoint(const std::shared_ptr<RunningJob>& job, uint64_t in
   std::string job_id;
   std::shared_ptr<TaskWindow> window;
   {
-    std::lock_guard<std::mutex> lock(job->mu);
+    MutexLock lock(&job->mu);
     job_id = job->job.job_id();
     window = job->window;
     // A point that finishes after the cancel is not recorded: the job's
@@ -329,7 +333,7 @@ void JobManager::RunJobPoint(const std::shared_ptr<RunningJob>& job, uint64_t in
 void JobManager::Finished(const std::shared_ptr<RunningJob>& job, bool stopped) {
   std::string job_id;
   {
-    std::lock_guard<std::mutex> lock(job->mu);
+    MutexLock lock(&job->mu);
     job_id = job->job.job_id();
     if (!job->paused && !job->cancelled) {
       if (!job->error.empty()) {
@@ -352,12 +356,12 @@ void JobManager::Finished(const std::shared_ptr<RunningJob>& job, bool stopped) 
     }
   }
   {
-    std::lock_guard<std::mutex> lock(mu_);
+    MutexLock lock(&mu_);
     auto it = running_.find(job_id);
     if (it != running_.end() && it->second == job) running_.erase(it);
   }
   {
-    std::lock_guard<std::mutex> lock(job->mu);
+    MutexLock lock(&job->mu);
     job->window.reset();  // breaks the job <-> window reference cycle
   }
   Notify(job_id);
@@ -366,14 +370,14 @@ void JobManager::Finished(const std::shared_ptr<RunningJob>& job, bool stopped) 
 grpc::Status JobManager::Cancel(const std::string& job_id, v1::Job* out) {
   std::shared_ptr<RunningJob> running;
   {
-    std::lock_guard<std::mutex> lock(mu_);
+    MutexLock lock(&mu_);
     auto it = running_.find(job_id);
     if (it != running_.end()) running = it->second;
   }
   if (running) {
     std::shared_ptr<TaskWindow> window;
     {
-      std::lock_guard<std::mutex> lock(running->mu);
+      MutexLock lock(&running->mu);
       if (!IsTerminal(running->job.state())) {
         running->cancelled = true;
         running->job.set_state(v1::JOB_STATE_CANCELLED);
@@ -419,19 +423,19 @@ Status JobManager::ResumeUnfinished() {
 void JobManager::Pause() {
   std::map<std::string, std::shared_ptr<RunningJob>> running;
   {
-    std::lock_guard<std::mutex> lock(mu_);
+    MutexLock lock(&mu_);
     paused_ = true;
     running = running_;
   }
-  housekeeping_cv_.notify_all();
+  housekeeping_cv_.NotifyAll();
   {
-    std::lock_guard<std::mutex> lock(housekeeper_mu_);
+    MutexLock lock(&housekeeper_mu_);
     if (housekeeper_.joinable()) housekeeper_.join();
   }
   for (auto& [id, job] : running) {
     std::shared_ptr<TaskWindow> window;
     {
-      std::lock_guard<std::mutex> lock(job->mu);
+      MutexLock lock(&job->mu);
       job->paused = true;
       job->stop.store(true);
       window = job->window;
@@ -440,37 +444,37 @@ void JobManager::Pause() {
   }
   std::vector<Wake> wakes;
   {
-    std::lock_guard<std::mutex> lock(mu_);
+    MutexLock lock(&mu_);
     for (const auto& [token, w] : watchers_) wakes.push_back(w.wake);
   }
   for (const Wake& wake : wakes) wake();
 }
 
 bool JobManager::paused() const {
-  std::lock_guard<std::mutex> lock(mu_);
+  MutexLock lock(&mu_);
   return paused_;
 }
 
 size_t JobManager::running() const {
-  std::lock_guard<std::mutex> lock(mu_);
+  MutexLock lock(&mu_);
   return running_.size();
 }
 
 void JobManager::Subscribe(const std::string& job_id, Wake wake, uint64_t* token) {
-  std::lock_guard<std::mutex> lock(mu_);
+  MutexLock lock(&mu_);
   *token = next_token_++;
   watchers_[*token] = Watcher{job_id, std::move(wake)};
 }
 
 void JobManager::Unsubscribe(uint64_t token) {
-  std::lock_guard<std::mutex> lock(mu_);
+  MutexLock lock(&mu_);
   watchers_.erase(token);
 }
 
 void JobManager::Notify(const std::string& job_id) {
   std::vector<Wake> wakes;
   {
-    std::lock_guard<std::mutex> lock(mu_);
+    MutexLock lock(&mu_);
     for (const auto& [token, w] : watchers_) {
       if (w.job_id == job_id) wakes.push_back(w.wake);
     }

@@ -23,7 +23,6 @@
 #include <grpcpp/support/status.h>
 
 #include <chrono>
-#include <condition_variable>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -35,6 +34,7 @@
 #include "service/job_cost.h"
 #include "service/job_store.h"
 #include "service/service_environment.h"
+#include "sync/mutex.h"
 
 namespace swingplate::service {
 
@@ -84,19 +84,20 @@ class JobManager {
   JobStore* store_;
   const ServiceEnvironment* env_;
 
-  mutable std::mutex mu_;
-  std::map<std::string, std::shared_ptr<RunningJob>> running_;
-  bool paused_ = false;
-  std::mutex submit_mu_;  // one submission at a time: the concurrency limit is exact
+  mutable Mutex mu_;
+  std::map<std::string, std::shared_ptr<RunningJob>> running_ GUARDED_BY(mu_);
+  bool paused_ GUARDED_BY(mu_) = false;
+  Mutex submit_mu_
+      ACQUIRED_BEFORE(mu_);  // one submission at a time: the concurrency limit is exact
   struct Watcher {
     std::string job_id;
     Wake wake;
   };
-  std::map<uint64_t, Watcher> watchers_;
-  uint64_t next_token_ = 1;
-  std::condition_variable housekeeping_cv_;  // with mu_: paused_ or running_ changed
-  std::mutex housekeeper_mu_;                // joins the thread once
-  std::thread housekeeper_;                  // last: started when the rest exists
+  std::map<uint64_t, Watcher> watchers_ GUARDED_BY(mu_);
+  uint64_t next_token_ GUARDED_BY(mu_) = 1;
+  CondVar housekeeping_cv_;  // with mu_: paused_ or running_ changed
+  Mutex housekeeper_mu_;     // joins the thread once
+  std::thread housekeeper_;  // last: started when the rest exists
 };
 
 }  // namespace swingplate::service

@@ -184,7 +184,7 @@ Result<std::unique_ptr<SqliteJobStore>> SqliteJobStore::Open(const std::string& 
 SqliteJobStore::~SqliteJobStore() { sqlite3_close(db_); }
 
 Result<std::pair<StoredJob, bool>> SqliteJobStore::CreateJob(const StoredJob& job) {
-  std::lock_guard<std::mutex> lock(mu_);
+  MutexLock lock(&mu_);
   Transaction tx(db_);
   if (!tx.status().ok()) return tx.status();
   {
@@ -212,7 +212,7 @@ Result<std::pair<StoredJob, bool>> SqliteJobStore::CreateJob(const StoredJob& jo
 
 Result<std::optional<StoredJob>> SqliteJobStore::GetJobWhere(const char* column,
                                                              std::string_view value) {
-  std::lock_guard<std::mutex> lock(mu_);
+  MutexLock lock(&mu_);
   const std::string sql = std::string("SELECT job, request FROM jobs WHERE ") + column + " = ?";
   Statement q(db_, sql.c_str());
   q.Bind(1, value);
@@ -234,7 +234,7 @@ Result<std::optional<StoredJob>> SqliteJobStore::FindByRequestId(std::string_vie
 }
 
 Status SqliteJobStore::UpdateJob(const v1::Job& job) {
-  std::lock_guard<std::mutex> lock(mu_);
+  MutexLock lock(&mu_);
   Statement q(db_, "UPDATE jobs SET state = ?, job = ? WHERE job_id = ?");
   q.Bind(1, static_cast<int64_t>(job.state()))
       .BindBlob(2, job.SerializeAsString())
@@ -244,7 +244,7 @@ Status SqliteJobStore::UpdateJob(const v1::Job& job) {
 }
 
 Result<uint64_t> SqliteJobStore::AddResult(const v1::Job& job, const v1::PointResult& result) {
-  std::lock_guard<std::mutex> lock(mu_);
+  MutexLock lock(&mu_);
   Transaction tx(db_);
   if (!tx.status().ok()) return tx.status();
   {
@@ -284,7 +284,7 @@ Result<uint64_t> SqliteJobStore::AddResult(const v1::Job& job, const v1::PointRe
 
 Result<std::vector<StoredResult>> SqliteJobStore::ResultsByArrival(std::string_view job_id,
                                                                    uint64_t from, size_t limit) {
-  std::lock_guard<std::mutex> lock(mu_);
+  MutexLock lock(&mu_);
   Statement q(db_,
               "SELECT arrival, result FROM results WHERE job_id = ? AND arrival >= ? "
               "ORDER BY arrival LIMIT ?");
@@ -304,7 +304,7 @@ Result<std::vector<v1::PointResult>> SqliteJobStore::ResultsByIndex(std::string_
                                                                     uint64_t start, size_t limit,
                                                                     uint64_t max_bytes,
                                                                     uint64_t* next) {
-  std::lock_guard<std::mutex> lock(mu_);
+  MutexLock lock(&mu_);
   // One row more than asked tells whether anything follows.
   Statement q(db_,
               "SELECT point_index, result FROM results WHERE job_id = ? AND point_index >= ? "
@@ -329,7 +329,7 @@ Result<std::vector<v1::PointResult>> SqliteJobStore::ResultsByIndex(std::string_
 }
 
 Result<std::vector<uint64_t>> SqliteJobStore::StoredPointIndices(std::string_view job_id) {
-  std::lock_guard<std::mutex> lock(mu_);
+  MutexLock lock(&mu_);
   Statement q(db_, "SELECT point_index FROM results WHERE job_id = ? ORDER BY point_index");
   q.Bind(1, job_id);
   std::vector<uint64_t> out;
@@ -348,7 +348,7 @@ Result<JobPage> SqliteJobStore::ListJobs(v1::JobState state, size_t page_size,
       return Status::InvalidArgument("page_token", "is not a token returned by ListJobs");
     }
   }
-  std::lock_guard<std::mutex> lock(mu_);
+  MutexLock lock(&mu_);
   Statement q(db_,
               "SELECT seq, job, request FROM jobs WHERE seq > ? AND (? = 0 OR state = ?) "
               "ORDER BY seq LIMIT ?");
@@ -373,7 +373,7 @@ Result<JobPage> SqliteJobStore::ListJobs(v1::JobState state, size_t page_size,
 }
 
 Result<std::vector<StoredJob>> SqliteJobStore::UnfinishedJobs() {
-  std::lock_guard<std::mutex> lock(mu_);
+  MutexLock lock(&mu_);
   Statement q(db_, "SELECT job, request FROM jobs WHERE state IN (?, ?) ORDER BY seq");
   q.Bind(1, static_cast<int64_t>(v1::JOB_STATE_QUEUED))
       .Bind(2, static_cast<int64_t>(v1::JOB_STATE_RUNNING));
@@ -388,7 +388,7 @@ Result<std::vector<StoredJob>> SqliteJobStore::UnfinishedJobs() {
 }
 
 Result<uint64_t> SqliteJobStore::SumBytes(const char* sql, std::string_view job_id) {
-  std::lock_guard<std::mutex> lock(mu_);
+  MutexLock lock(&mu_);
   Statement q(db_, sql);
   if (!job_id.empty()) q.Bind(1, job_id).Bind(2, job_id);
   uint64_t bytes = 0;

@@ -18,6 +18,7 @@
 
 #include "service/file_lock.h"
 #include "service/job_store.h"
+#include "sync/mutex.h"
 
 struct sqlite3;
 
@@ -52,8 +53,8 @@ class SqliteJobStore final : public JobStore {
   Result<uint64_t> SumBytes(const char* sql, std::string_view job_id);
 
   std::unique_ptr<FileLock> lock_;  // held for the store's life: one server per file
-  std::mutex mu_;
-  sqlite3* db_;
+  Mutex mu_;
+  sqlite3* db_ GUARDED_BY(mu_);  // the connection is used only with mu_ held
 };
 
 }  // namespace swingplate::service

@@ -30,17 +30,16 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <cstddef>
 #include <deque>
 #include <functional>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <utility>
 
 #include "service/stream_gauges.h"
 #include "service/worker_pool.h"
+#include "sync/mutex.h"
 
 namespace swingplate::service {
 
@@ -68,10 +67,10 @@ class StreamOutlet {
   // refused (false) when the queue is full; it is always refused after
   // cancellation or Close(). A write it starts goes to the writer pool unless
   // `defer_write` is false (a producer with nothing left to compute).
-  bool Push(Response&& message, bool force = false, bool defer_write = true) {
+  bool Push(Response&& message, bool force = false, bool defer_write = true) EXCLUDES(mu_) {
     Action action;
     {
-      std::lock_guard<std::mutex> lock(mu_);
+      MutexLock lock(&mu_);
       if (cancelled_ || closing_) return false;
       if (!force && queue_.size() >= capacity_) return false;
       Count(message, +1);
@@ -90,9 +89,12 @@ class StreamOutlet {
   void SetPrepare(std::function<void(Response*)> prepare) { prepare_ = std::move(prepare); }
 
   // Blocks up to `timeout` for room in the queue; false on timeout or cancel.
-  bool WaitForSpace(std::chrono::milliseconds timeout) {
-    std::unique_lock<std::mutex> lock(mu_);
-    cv_.wait_for(lock, timeout, [this] { return cancelled_ || queue_.size() < capacity_; });
+  bool WaitForSpace(std::chrono::milliseconds timeout) EXCLUDES(mu_) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    MutexLock lock(&mu_);
+    while (!cancelled_ && queue_.size() >= capacity_) {
+      if (!cv_.WaitUntil(&mu_, deadline)) break;
+    }
     return !cancelled_ && queue_.size() < capacity_;
   }
 
@@ -100,8 +102,8 @@ class StreamOutlet {
   // the caller continues at once. Otherwise stores `resume`, to be run once
   // (from a gRPC thread; it must only schedule work) when the queue is half
   // empty or the call is cancelled, and returns true.
-  bool ParkUntilSpace(std::function<void()> resume) {
-    std::lock_guard<std::mutex> lock(mu_);
+  bool ParkUntilSpace(std::function<void()> resume) EXCLUDES(mu_) {
+    MutexLock lock(&mu_);
     if (cancelled_ || queue_.size() < capacity_) return false;
     resume_ = std::move(resume);
     StreamGauges::parks.fetch_add(1, std::memory_order_relaxed);
@@ -111,9 +113,9 @@ class StreamOutlet {
   // Runs `hook` once (from a gRPC thread; it must only schedule work) when the
   // call is cancelled, or at once if it already is: for producers that sleep
   // without parking (a job watch waiting for results).
-  void OnCancelled(std::function<void()> hook) {
+  void OnCancelled(std::function<void()> hook) EXCLUDES(mu_) {
     {
-      std::lock_guard<std::mutex> lock(mu_);
+      MutexLock lock(&mu_);
       if (!cancelled_) {
         cancel_hook_ = std::move(hook);
         return;
@@ -124,10 +126,10 @@ class StreamOutlet {
 
   // Ends the stream with `status` once the queued messages are written (at
   // once if the call is cancelled). Later calls are ignored.
-  void Close(grpc::Status status) {
+  void Close(grpc::Status status) EXCLUDES(mu_) {
     Action action;
     {
-      std::lock_guard<std::mutex> lock(mu_);
+      MutexLock lock(&mu_);
       if (closing_) return;
       closing_ = true;
       final_status_ = std::move(status);
@@ -140,17 +142,17 @@ class StreamOutlet {
   // Set once the call is cancelled (client cancel, deadline, broken stream,
   // server shutdown); cheap enough to poll once per solver step.
   const std::atomic<bool>* cancel_flag() const { return &cancel_flag_; }
-  bool closed() const {
-    std::lock_guard<std::mutex> lock(mu_);
+  bool closed() const EXCLUDES(mu_) {
+    MutexLock lock(&mu_);
     return closing_;
   }
-  size_t queued() const {
-    std::lock_guard<std::mutex> lock(mu_);
+  size_t queued() const EXCLUDES(mu_) {
+    MutexLock lock(&mu_);
     return queue_.size();
   }
   // Largest queue length seen (tests check that it stays bounded).
-  size_t high_water() const {
-    std::lock_guard<std::mutex> lock(mu_);
+  size_t high_water() const EXCLUDES(mu_) {
+    MutexLock lock(&mu_);
     return high_water_;
   }
   size_t capacity() const { return capacity_; }
@@ -183,7 +185,7 @@ class StreamOutlet {
 
   // Decides the next step; only one of "write" and "finish" can be chosen, and
   // never while a write is in flight.
-  Action AdvanceLocked() {
+  Action AdvanceLocked() REQUIRES(mu_) {
     Action action;
     if (cancelled_) {
       for (const Response& m : queue_) Count(m, -1);
@@ -200,7 +202,7 @@ class StreamOutlet {
       queue_.pop_front();
       write_in_flight_ = true;
       action.write = &in_flight_;
-      cv_.notify_all();
+      cv_.NotifyAll();
     } else if (closing_) {
       finished_ = true;
       action.finish = cancelled_ && final_status_.ok()
@@ -216,7 +218,7 @@ class StreamOutlet {
                                          std::memory_order_relaxed);
   }
 
-  void Perform(Action action, bool defer_write = false) {
+  void Perform(Action action, bool defer_write = false) EXCLUDES(mu_) {
     if (action.write != nullptr) {
       // The reactor stays alive: no Finish() until this write's OnWriteDone().
       // The outlet outlives the write (the reactor owns it until OnDone).
@@ -237,25 +239,25 @@ class StreamOutlet {
   void OnWriteDone(bool ok) { Transition(/*write_done=*/true, /*cancel=*/!ok); }
   void OnCancel() { Transition(/*write_done=*/false, /*cancel=*/true); }
 
-  void Transition(bool write_done, bool cancel) {
+  void Transition(bool write_done, bool cancel) EXCLUDES(mu_) {
     Action action;
     {
-      std::lock_guard<std::mutex> lock(mu_);
+      MutexLock lock(&mu_);
       if (write_done) write_in_flight_ = false;
       if (cancel) {
         cancelled_ = true;
         cancel_flag_.store(true);
       }
       action = AdvanceLocked();
-      cv_.notify_all();
+      cv_.NotifyAll();
     }
     Perform(std::move(action));
   }
 
-  void OnDone() {
+  void OnDone() EXCLUDES(mu_) {
     grpc::Status status;
     {
-      std::lock_guard<std::mutex> lock(mu_);
+      MutexLock lock(&mu_);
       status = cancelled_ && final_status_.ok()
                    ? grpc::Status(grpc::StatusCode::CANCELLED, "call cancelled")
                    : final_status_;
@@ -268,20 +270,22 @@ class StreamOutlet {
   DoneCallback on_done_;
   Reactor* reactor_ = nullptr;
 
-  mutable std::mutex mu_;
-  std::condition_variable cv_;
-  std::deque<Response> queue_;
+  mutable Mutex mu_;
+  CondVar cv_;  // the queue shrank, or the call was cancelled
+  std::deque<Response> queue_ GUARDED_BY(mu_);
+  // The message being written: chosen under mu_, then read by the one write
+  // in flight outside it (no other write starts before its OnWriteDone).
   Response in_flight_;
-  size_t high_water_ = 0;
-  bool write_in_flight_ = false;
-  bool closing_ = false;
-  bool finished_ = false;
-  bool cancelled_ = false;
+  size_t high_water_ GUARDED_BY(mu_) = 0;
+  bool write_in_flight_ GUARDED_BY(mu_) = false;
+  bool closing_ GUARDED_BY(mu_) = false;
+  bool finished_ GUARDED_BY(mu_) = false;
+  bool cancelled_ GUARDED_BY(mu_) = false;
   std::atomic<bool> cancel_flag_{false};
-  grpc::Status final_status_;
-  std::function<void()> resume_;
-  std::function<void()> cancel_hook_;
-  std::function<void(Response*)> prepare_;
+  grpc::Status final_status_ GUARDED_BY(mu_);
+  std::function<void()> resume_ GUARDED_BY(mu_);
+  std::function<void()> cancel_hook_ GUARDED_BY(mu_);
+  std::function<void(Response*)> prepare_;  // set before the first Push
 };
 
 }  // namespace swingplate::service

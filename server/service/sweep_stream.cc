@@ -16,6 +16,7 @@
 #include "service/stream_outlet.h"
 #include "service/sweep_plan.h"
 #include "service/task_window.h"
+#include "sync/mutex.h"
 
 namespace swingplate::service {
 namespace {
@@ -95,7 +96,7 @@ class SweepCall : public std::enable_shared_from_this<SweepCall> {
     }
     if (!s.ok()) {
       {
-        std::lock_guard<std::mutex> lock(mu_);
+        MutexLock lock(&mu_);
         if (error_.ok()) error_ = s;
       }
       return window_->Stop();
@@ -105,7 +106,7 @@ class SweepCall : public std::enable_shared_from_this<SweepCall> {
     }
     // Counted and queued under one lock, so that `done` rises by one with
     // every message even when two workers finish at once.
-    std::lock_guard<std::mutex> lock(progress_mu_);
+    MutexLock lock(&progress_mu_);
     *response.mutable_progress() = clock_.Make(done_.fetch_add(1) + 1);
     outlet_->Push(std::move(response), /*force=*/true);
   }
@@ -113,7 +114,7 @@ class SweepCall : public std::enable_shared_from_this<SweepCall> {
   void Finish() {
     grpc::Status status;
     {
-      std::lock_guard<std::mutex> lock(mu_);
+      MutexLock lock(&mu_);
       status = error_;
     }
     if (status.ok() && (outlet_->cancelled() || done_.load() < plan_.size())) {
@@ -130,10 +131,10 @@ class SweepCall : public std::enable_shared_from_this<SweepCall> {
   const ProgressClock clock_;
   std::shared_ptr<TaskWindow> window_;
   std::atomic<uint64_t> done_{0};
-  std::mutex progress_mu_;  // orders the progress counts with the pushes
+  Mutex progress_mu_;  // orders the progress counts with the pushes
   std::atomic<uint64_t> samples_sent_{0};
-  std::mutex mu_;
-  grpc::Status error_;
+  Mutex mu_;
+  grpc::Status error_ GUARDED_BY(mu_);
 };
 
 }  // namespace

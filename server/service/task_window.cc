@@ -27,14 +27,14 @@ void TaskWindow::Pump() {
   for (;;) {
     uint64_t item = 0;
     {
-      std::lock_guard<std::mutex> lock(mu_);
+      MutexLock lock(&mu_);
       if (stopped_ || next_ >= items_.size() || in_flight_ >= window_) break;
       item = items_[next_++];
       ++in_flight_;
     }
     // The gate is asked outside the lock: it may take other locks (the outlet).
     if (gate_ && !gate_()) {
-      std::lock_guard<std::mutex> lock(mu_);
+      MutexLock lock(&mu_);
       --next_;
       --in_flight_;
       break;
@@ -50,7 +50,7 @@ void TaskWindow::Pump() {
       });
     });
     if (!submitted) {
-      std::lock_guard<std::mutex> lock(mu_);
+      MutexLock lock(&mu_);
       --in_flight_;
       stopped_ = true;
       break;
@@ -59,7 +59,7 @@ void TaskWindow::Pump() {
   bool call_done;
   bool stopped;
   {
-    std::lock_guard<std::mutex> lock(mu_);
+    MutexLock lock(&mu_);
     call_done = TakeDoneLocked();
     stopped = stopped_;
   }
@@ -69,7 +69,7 @@ void TaskWindow::Pump() {
 void TaskWindow::Stop() {
   bool call_done;
   {
-    std::lock_guard<std::mutex> lock(mu_);
+    MutexLock lock(&mu_);
     stopped_ = true;
     call_done = TakeDoneLocked();
   }
@@ -77,13 +77,13 @@ void TaskWindow::Stop() {
 }
 
 uint64_t TaskWindow::finished() const {
-  std::lock_guard<std::mutex> lock(mu_);
+  MutexLock lock(&mu_);
   return finished_;
 }
 
 void TaskWindow::Finished() {
   {
-    std::lock_guard<std::mutex> lock(mu_);
+    MutexLock lock(&mu_);
     --in_flight_;
     ++finished_;
   }

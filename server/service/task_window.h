@@ -13,10 +13,10 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
-#include <mutex>
 #include <vector>
 
 #include "service/worker_pool.h"
+#include "sync/mutex.h"
 
 namespace swingplate::service {
 
@@ -32,19 +32,19 @@ class TaskWindow : public std::enable_shared_from_this<TaskWindow> {
 
   // Launches items while the window and the gate allow. Call once to start and
   // again whenever the gate may have opened.
-  void Pump();
+  void Pump() EXCLUDES(mu_);
   // No further launches; `done(true)` follows once the running items return.
-  void Stop();
+  void Stop() EXCLUDES(mu_);
 
-  uint64_t finished() const;
+  uint64_t finished() const EXCLUDES(mu_);
   uint64_t total() const { return items_.size(); }
 
  private:
   TaskWindow(WorkerPool* pool, std::vector<uint64_t> items, unsigned window, Run run, Done done,
              Gate gate);
-  void Finished();
-  // Under mu_: true when `done` must be called now (and marks it called).
-  bool TakeDoneLocked();
+  void Finished() EXCLUDES(mu_);
+  // True when `done` must be called now (and marks it called).
+  bool TakeDoneLocked() REQUIRES(mu_);
 
   WorkerPool* pool_;
   const std::vector<uint64_t> items_;
@@ -53,12 +53,12 @@ class TaskWindow : public std::enable_shared_from_this<TaskWindow> {
   const Done done_;
   const Gate gate_;
 
-  mutable std::mutex mu_;
-  size_t next_ = 0;
-  unsigned in_flight_ = 0;
-  uint64_t finished_ = 0;
-  bool stopped_ = false;
-  bool done_called_ = false;
+  mutable Mutex mu_;
+  size_t next_ GUARDED_BY(mu_) = 0;
+  unsigned in_flight_ GUARDED_BY(mu_) = 0;
+  uint64_t finished_ GUARDED_BY(mu_) = 0;
+  bool stopped_ GUARDED_BY(mu_) = false;
+  bool done_called_ GUARDED_BY(mu_) = false;
 };
 
 }  // namespace swingplate::service

@@ -10,13 +10,13 @@
 // a task. Stop() is called once, by the owner, from a non-worker thread.
 #pragma once
 
-#include <condition_variable>
 #include <cstddef>
 #include <deque>
 #include <functional>
-#include <mutex>
 #include <thread>
 #include <vector>
+
+#include "sync/mutex.h"
 
 namespace swingplate::service {
 
@@ -32,27 +32,28 @@ class WorkerPool {
   WorkerPool& operator=(const WorkerPool&) = delete;
 
   // Queues `task`. Returns false (and drops the task) once Stop() has begun.
-  bool Submit(Task task);
+  bool Submit(Task task) EXCLUDES(mu_);
 
   // Runs the tasks already queued, then joins the threads. Tasks submitted
   // while stopping are dropped; callers use cancellation to make queued work
   // finish quickly.
-  void Stop();
+  void Stop() EXCLUDES(mu_);
 
   unsigned size() const { return static_cast<unsigned>(threads_.size()); }
   // Tasks waiting (not yet started) plus tasks running; for tests and logs.
-  size_t pending() const;
+  size_t pending() const EXCLUDES(mu_);
 
   static unsigned DefaultThreads();
 
  private:
-  void Run();
+  void Run() EXCLUDES(mu_);
 
-  mutable std::mutex mu_;
-  std::condition_variable cv_;
-  std::deque<Task> queue_;
-  size_t running_ = 0;
-  bool stopping_ = false;
+  mutable Mutex mu_;
+  CondVar cv_;  // a task was queued, or stopping_ was set
+  std::deque<Task> queue_ GUARDED_BY(mu_);
+  size_t running_ GUARDED_BY(mu_) = 0;
+  bool stopping_ GUARDED_BY(mu_) = false;
+  // Written by the constructor and Stop() (the owner's thread) only.
   std::vector<std::thread> threads_;
 };
 

@@ -43,9 +43,8 @@ grpc::Status CheckRunLimits(const Scenario& scenario, const ServiceLimits& limit
   const double steps = StepCountBound(scenario);
   if (steps > static_cast<double>(limits.max_samples_per_call)) {
     return ResourceExhausted("max_samples_per_call",
-                             std::string(where) + " computes about " +
-                                 std::to_string(static_cast<uint64_t>(steps)) + " steps, limit " +
-                                 std::to_string(limits.max_samples_per_call));
+                             std::string(where) + " computes about " + FormatNumber(steps) +
+                                 " steps, limit " + std::to_string(limits.max_samples_per_call));
   }
   return grpc::Status::OK;
 }

@@ -28,3 +28,12 @@ foreach(test
   target_compile_options(service_${test} PRIVATE ${SWINGPLATE_WARNINGS})
   gtest_discover_tests(service_${test} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS service TIMEOUT 120)
 endforeach()
+
+# Unit tests of the service's concurrency parts on their own (the outlet over
+# a real loopback call with a test service).
+foreach(test worker_pool_test task_window_test stream_outlet_test)
+  add_executable(service_${test} ${test}.cc)
+  target_link_libraries(service_${test} PRIVATE swingplate_service GTest::gtest_main)
+  target_compile_options(service_${test} PRIVATE ${SWINGPLATE_WARNINGS})
+  gtest_discover_tests(service_${test} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS service TIMEOUT 120)
+endforeach()

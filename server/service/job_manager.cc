@@ -176,6 +176,7 @@ void JobManager::ApplyRetention() {
          {"bytes", std::to_string(job.bytes)}});
     Notify(job.job_id);
   }
+  mu_.Unlock();
 }
 
 void JobManager::ExpireOverdue(Clock::time_point now) {

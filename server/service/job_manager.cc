@@ -176,7 +176,6 @@ void JobManager::ApplyRetention() {
          {"bytes", std::to_string(job.bytes)}});
     Notify(job.job_id);
   }
-  mu_.Unlock();
 }
 
 void JobManager::ExpireOverdue(Clock::time_point now) {

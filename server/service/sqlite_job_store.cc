@@ -259,8 +259,8 @@ Result<std::pair<StoredJob, bool>> SqliteJobStore::CreateJob(const StoredJob& jo
   Transaction tx(db_);
   if (!tx.status().ok()) return tx.status();
   {
-    Statement find(db_,
-                   "SELECT job_id, job, request, owner FROM jobs WHERE owner = ? AND request_id = ?");
+    Statement find(
+        db_, "SELECT job_id, job, request, owner FROM jobs WHERE owner = ? AND request_id = ?");
     find.Bind(1, job.owner).Bind(2, job.job.request_id());
     if (find.Step()) {
       Result<StoredJob> existing = ParseJob(find, 0);

@@ -159,9 +159,16 @@ void JobManager::ApplyRetention() {
   const double now = UnixNow();
   uint64_t bytes = *total;
   for (const FinishedJobInfo& job : *finished) {  // the earliest finished first
-    const bool old = retention_.max_age_s > 0 && now - job.finished_unix_s > retention_.max_age_s;
+    // A job whose finish time is unknown (0: a record written before it was
+    // stored; sorted first) is never old: only the size limit removes it.
+    const bool unknown = job.finished_unix_s <= 0;
+    const bool old = retention_.max_age_s > 0 && !unknown &&
+                     now - job.finished_unix_s > retention_.max_age_s;
     const bool over = retention_.max_bytes > 0 && bytes > retention_.max_bytes;
-    if (!old && !over) break;  // every later job is newer, and the total only falls
+    if (!old && !over) {
+      if (unknown) continue;
+      break;  // every later job is newer, and the total only falls
+    }
     if (IsRunning(job.job_id)) continue;
     Result<bool> removed = store_->DeleteFinishedJob(job.job_id);
     if (!removed.ok()) {

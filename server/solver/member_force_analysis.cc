@@ -24,7 +24,9 @@ double Envelope(const std::vector<Extremum>& pts, double t) {
 }  // namespace
 
 MemberForceAnalysis AnalyzeMemberForce(std::span<const double> time, std::span<const double> phi1,
-                                       std::span<const double> values, size_t end) {
+                                       std::span<const double> values, size_t end, StopPoll* stop) {
+  StopPoll never;
+  StopPoll& poll = stop != nullptr ? *stop : never;
   MemberForceAnalysis a;
   const size_t n = std::min(end, values.size());
   if (n == 0) return a;
@@ -32,17 +34,19 @@ MemberForceAnalysis AnalyzeMemberForce(std::span<const double> time, std::span<c
 
   // Smooth tail: monotone fall back to the maximum, monotone rise back to its start.
   size_t i = n - 1;
-  while (i > 0 && values[i - 1] >= values[i]) --i;
+  while (i > 0 && values[i - 1] >= values[i] && !poll.Tick()) --i;
   const size_t smooth_max = i;
-  while (i > 0 && values[i - 1] <= values[i]) --i;
+  while (i > 0 && values[i - 1] <= values[i] && !poll.Tick()) --i;
   const size_t rise_start = i;
 
+  if (poll.stopped()) return a;
   std::vector<Extremum> maxima, minima;
-  for (size_t k = 1; k + 1 < n; ++k) {
+  for (size_t k = 1; k + 1 < n && !poll.Tick(); ++k) {
     const double d1 = values[k] - values[k - 1], d2 = values[k + 1] - values[k];
     if (d1 > 0 && d2 <= 0) maxima.push_back({time[k], values[k]});
     if (d1 < 0 && d2 >= 0) minima.push_back({time[k], values[k]});
   }
+  if (poll.stopped()) return a;
   a.local_extrema = static_cast<int>(maxima.size() + minima.size());
   a.has_smooth_rise = 4 * (n - rise_start) >= n && rise_start > 0;
 
@@ -65,20 +69,22 @@ MemberForceAnalysis AnalyzeMemberForce(std::span<const double> time, std::span<c
   a.maximum = values[imax];
   a.maximum_phi1 = phi1[imax];
   // Mid-line and half-width of the envelopes, evaluated at every extremum.
-  std::vector<double> times;
-  times.reserve(maxima.size() + minima.size());
-  for (const Extremum& e : maxima) times.push_back(e.t);
-  for (const Extremum& e : minima) times.push_back(e.t);
-  std::sort(times.begin(), times.end());
+  // Both lists are in time order: merged in linear time (the sorted times,
+  // as a sort would give them, without an unpolled O(m log m) stretch).
+  std::vector<Extremum> extrema(maxima.size() + minima.size());
+  std::merge(maxima.begin(), maxima.end(), minima.begin(), minima.end(), extrema.begin(),
+             [](const Extremum& x, const Extremum& y) { return x.t < y.t; });
   a.max_mean = -1e300;
-  for (double t : times) {
+  for (const Extremum& e : extrema) {
+    if (poll.Tick()) return a;
+    const double t = e.t;
     const double up = Envelope(maxima, t), low = Envelope(minima, t);
     if (0.5 * (up + low) > a.max_mean) {
       a.max_mean = 0.5 * (up + low);
       a.amplitude_at_max_mean = 0.5 * (up - low);
     }
   }
-  const double t_end = times.back();
+  const double t_end = extrema.back().t;
   a.end_mean = 0.5 * (Envelope(maxima, t_end) + Envelope(minima, t_end));
   a.end_amplitude = 0.5 * (Envelope(maxima, t_end) - Envelope(minima, t_end));
   return a;

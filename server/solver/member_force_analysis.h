@@ -15,13 +15,17 @@
 
 #include <span>
 
+#include "solver/stop_poll.h"
 #include "solver/summary.h"
 
 namespace swingplate {
 
 // `end` is the number of leading samples before the terminal friction-sign
-// flip (end <= values.size()); all spans have the same length.
+// flip (end <= values.size()); all spans have the same length. With `stop`,
+// each loop asks it every StopPoll::kStride samples; once it reports a stop
+// the analysis returns at once, incomplete (the caller sees stop->stopped()).
 MemberForceAnalysis AnalyzeMemberForce(std::span<const double> time, std::span<const double> phi1,
-                                       std::span<const double> values, size_t end);
+                                       std::span<const double> values, size_t end,
+                                       StopPoll* stop = nullptr);
 
 }  // namespace swingplate

@@ -11,6 +11,7 @@
 #include "solver/equilibrium.h"
 #include "solver/integrators.h"
 #include "solver/member_force_analysis.h"
+#include "solver/stop_poll.h"
 #include "solver/work_bound.h"
 
 namespace swingplate {
@@ -108,13 +109,17 @@ class SummaryRecorder {
     series_.flip.push_back(flip ? 1 : 0);
   }
 
-  void Finish(Summary* out) const {
+  // The member analysis asks `poll` as it goes (StopPoll); a stop leaves
+  // the members incomplete and the caller reports the run cancelled. A null
+  // `poll` skips the member analysis.
+  void Finish(Summary* out, StopPoll* poll) const {
     if (!series_.time.empty()) {
       for (size_t c = 0; c < kForceChannels; ++c) {
         out->forces[c] = {min_[c], max_[c], end_[c], time_of_min_[c], time_of_max_[c]};
       }
     }
     out->max_phi1_dot = max_phi1_dot_;
+    if (poll == nullptr) return;
     // Reading 4: the end value is the last sample before the first step, in
     // the second half of the interval, whose stages saw a friction sign flip.
     const size_t count = series_.time.size();
@@ -125,8 +130,9 @@ class SummaryRecorder {
         break;
       }
     }
-    for (size_t m = 0; m < 3; ++m)
-      out->members[m] = AnalyzeMemberForce(series_.time, series_.phi1, series_.member[m], end);
+    for (size_t m = 0; m < 3 && !poll->stopped(); ++m)
+      out->members[m] =
+          AnalyzeMemberForce(series_.time, series_.phi1, series_.member[m], end, poll);
   }
 
  private:
@@ -215,6 +221,15 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
   double t = 0.0;
   long n = 0;
   SampleValues sample{};
+  // A stop request (sink->ShouldStop()) is asked before every step attempt,
+  // DP45's retries included, and during the summary's post-processing: a
+  // cancelled call or an expired deadline ends the run within one attempt.
+  const auto stop_requested = [&] { return sink != nullptr && sink->ShouldStop(); };
+  const auto cancelled = [&](double when, const char* where) {
+    summary.status = RunStatus::kCancelled;
+    summary.message = std::string("cancelled ") + where + " at t = " + std::to_string(when) + " s";
+    summary.failure_time = when;
+  };
   const auto fail = [&](double when) {
     summary.status = StatusOf(failure);
     summary.message = DescribeFailure(failure, eom.last().friction, when);
@@ -251,10 +266,8 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
     std::uint64_t attempts = 0;  // against opt.max_step_attempts (see SolverOptions)
     bool budget_spent = false;
     while (true) {
-      if (sink && sink->ShouldStop()) {
-        summary.status = RunStatus::kCancelled;
-        summary.message = "cancelled at t = " + std::to_string(t) + " s";
-        summary.failure_time = t;
+      if (stop_requested()) {
+        cancelled(t, "before a step");
         break;
       }
       if (ReachedTimeLimit(t, t_limit, nominal_step)) {
@@ -269,6 +282,7 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
       }
       double step = std::min(h, t_limit - t);
       bool ok = false;
+      bool stop_in_step = false;  // asked between DP45 retries
       eom.BeginStep();
       if (!adaptive) {
         budget_spent = attempts == opt.max_step_attempts;
@@ -278,8 +292,9 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
         }
       } else {
         bool at_min_step = false;
-        while (true) {
+        for (bool retry = false;; retry = true) {
           if ((budget_spent = attempts == opt.max_step_attempts)) break;
+          if (retry && (stop_in_step = stop_requested())) break;
           ++attempts;
           double err = 0.0;
           eom.BeginAttempt();
@@ -311,6 +326,10 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
             at_min_step = true;
           }
         }
+      }
+      if (stop_in_step) {
+        cancelled(t, "between step attempts");
+        break;
       }
       if (budget_spent) {
         summary.status = RunStatus::kStepLimit;
@@ -416,7 +435,11 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
     }
     summary.stats.energy_balance_error = max_energy_error;
   }
-  recorder.Finish(&summary);
+  // A cancelled run's summary skips the member analysis (it would describe a
+  // run that did not end); a stop during it ends the run cancelled.
+  StopPoll poll(stop_requested);
+  recorder.Finish(&summary, summary.status == RunStatus::kCancelled ? nullptr : &poll);
+  if (poll.stopped()) cancelled(t, "in the summary's post-processing");
   summary.stats.steps = n;
   summary.stats.final_time = t;
   summary.stats.evaluations = eom.evaluations();

@@ -9,6 +9,7 @@ add_executable(solver_test
   sample_selection_test.cc
   simulation_test.cc
   step_budget_test.cc
+  cancel_within_step_test.cc
   paper_reproduction_test.cc
 )
 target_link_libraries(solver_test PRIVATE swingplate_solver swingplate_reproduction GTest::gtest_main)

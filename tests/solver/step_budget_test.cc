@@ -69,14 +69,7 @@ TEST(StepBudget, ABudgetThatSufficesChangesNothing) {
 }
 
 TEST(StepBudget, Dp45CountsRejectedAttemptsAndKeepsTheAcceptedPrefix) {
-  // Tight tolerances from rest: the friction sign switches reject steps.
-  Scenario unlimited = PaperScenario(Preset::kPaperReproduction, 5e8, 0.0, 0.0);
-  unlimited.solver.integrator = IntegratorKind::kDormandPrince45;
-  unlimited.solver.relative_tolerance = 1e-11;
-  unlimited.solver.absolute_tolerance = 1e-13;
-  unlimited.solver.step = 1e-4;
-  unlimited.stop.kind = StopCondition::Kind::kFinalTime;
-  unlimited.stop.final_time = 0.05;
+  const Scenario unlimited = testing::RejectingDp45Scenario();
   RecordingSink full;
   const Result<Summary> a = Simulate(unlimited, &full);
   ASSERT_TRUE(a.ok());

@@ -43,4 +43,17 @@ inline RandomState MakeRandomState(std::mt19937& rng) {
   return s;
 }
 
+// DP45 at tight tolerances from rest, 50 ms: the friction sign switches
+// reject steps (the step budget and cancellation tests need rejections).
+inline Scenario RejectingDp45Scenario() {
+  Scenario s = PaperScenario(Preset::kPaperReproduction, 5e8, 0.0, 0.0);
+  s.solver.integrator = IntegratorKind::kDormandPrince45;
+  s.solver.relative_tolerance = 1e-11;
+  s.solver.absolute_tolerance = 1e-13;
+  s.solver.step = 1e-4;
+  s.stop.kind = StopCondition::Kind::kFinalTime;
+  s.stop.final_time = 0.05;
+  return s;
+}
+
 }  // namespace swingplate::testing

@@ -9,6 +9,7 @@
 #include "service/call_log.h"
 #include "service/rpc_errors.h"
 #include "service/stream_outlet.h"
+#include "service/stream_slots.h"
 #include "text/excerpt.h"
 
 namespace swingplate::service {
@@ -172,10 +173,10 @@ grpc::ServerUnaryReactor* JobServiceImpl::GetJob(grpc::CallbackServerContext* co
 grpc::ServerWriteReactor<v1::JobUpdate>* JobServiceImpl::WatchJob(
     grpc::CallbackServerContext* /*context*/, const v1::WatchJobRequest* request) {
   return GuardStreamStart<v1::JobUpdate>("WatchJob", [&] {
-    auto record = std::make_shared<CallRecord>("WatchJob", 0);
-    WatchOutlet::Endpoints ends =
-        WatchOutlet::Create(env_->stream_queue_messages, env_->writer,
-                            [record](const grpc::Status& s) { record->Done(s); });
+    OpenedStream<WatchOutlet> opened =
+        OpenStream<WatchOutlet>(*env_, std::make_shared<CallRecord>("WatchJob", 0));
+    WatchOutlet::Endpoints& ends = opened.ends;
+    if (!opened.admitted) return ends.reactor;
     grpc::Status s = Guard("WatchJob", [&] {
       auto call = std::make_shared<WatchCall>(manager_, env_, request->job_id(),
                                               request->from_index(), ends.outlet);

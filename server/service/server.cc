@@ -11,6 +11,7 @@
 #include "service/parse_failure_interceptor.h"
 #include "service/reflection_service.h"
 #include "service/simulation_service.h"
+#include "service/stream_slots.h"
 #include "text/pem.h"
 
 namespace swingplate::service {
@@ -72,6 +73,10 @@ Result<std::unique_ptr<SwingplateServer>> SwingplateServer::Start(const ServerOp
   s->env_.limits = options.limits;
   s->env_.stream_queue_messages = options.stream_queue_messages;
   s->env_.park_after = options.park_after;
+  s->env_.max_stream_restarts = options.max_stream_restarts;
+  s->env_.stream_stall_timeout = options.stream_stall_timeout;
+  s->streams_ = std::make_unique<StreamSlots>(options.limits.max_concurrent_streams);
+  s->env_.streams = s->streams_.get();
   // Every name NOT_SERVING until the server listens.
   s->health_ = std::make_unique<HealthService>();
   for (const char* name : {"", kSimulationServiceName, kJobServiceName}) {

@@ -41,6 +41,8 @@ struct ServerOptions {
   std::string tls_key_file;
   size_t stream_queue_messages = 8;
   std::chrono::milliseconds park_after{100};
+  uint32_t max_stream_restarts = 2;  // see ServiceEnvironment
+  std::chrono::milliseconds stream_stall_timeout{30'000};
   // Connections older than this get an HTTP/2 GOAWAY, so long-lived clients
   // reconnect and a load balancer can spread them over new replicas. Calls
   // in flight on the old connection run to completion. 0 = no limit.
@@ -48,6 +50,7 @@ struct ServerOptions {
 };
 
 class SimulationServiceImpl;
+class StreamSlots;
 class JobServiceImpl;
 class HealthService;
 class ReflectionDatabase;
@@ -81,6 +84,7 @@ class SwingplateServer {
   std::unique_ptr<WorkerPool> pool_;
   std::unique_ptr<WorkerPool> control_;
   std::unique_ptr<WorkerPool> writer_;
+  std::unique_ptr<StreamSlots> streams_;
   ServiceEnvironment env_;
   std::unique_ptr<JobManager> jobs_;
   std::unique_ptr<SimulationServiceImpl> simulation_;

@@ -19,6 +19,7 @@
 namespace swingplate::service {
 
 class HealthService;
+class StreamSlots;
 
 struct ServiceEnvironment {
   WorkerPool* pool = nullptr;
@@ -35,6 +36,15 @@ struct ServiceEnvironment {
   // A producer waiting this long for a stalled reader parks (frees its worker)
   // and is resumed by recompute-and-skip once the reader drains the queue.
   std::chrono::milliseconds park_after{100};
+  // Parks per Simulate stream: each resume recomputes from t = 0, so a slow
+  // reader costs at most 1 + this many runs of CPU. After them the run waits
+  // for its reader on its worker, at most `stream_stall_timeout` for each
+  // message, then the stream fails with RESOURCE_EXHAUSTED.
+  uint32_t max_stream_restarts = 2;
+  std::chrono::milliseconds stream_stall_timeout{30'000};
+  // Open server-streaming calls (ServiceLimits::max_concurrent_streams);
+  // null: no cap (owned by the server).
+  StreamSlots* streams = nullptr;
 };
 
 }  // namespace swingplate::service

@@ -17,6 +17,7 @@ v1::Limits ServiceLimits::ToMessage() const {
   m.set_max_job_bytes(max_job_bytes);
   m.set_max_stored_job_bytes(max_stored_job_bytes);
   m.set_max_job_wall_s(max_job_wall_s);
+  m.set_max_concurrent_streams(max_concurrent_streams);
   return m;
 }
 

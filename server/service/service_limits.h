@@ -30,6 +30,9 @@ struct ServiceLimits {
   // Solver runs of one Evaluate call, counting 2 perturbed runs per
   // sensitivity parameter and scenario.
   uint32_t max_scenarios_per_evaluate = 1000;
+  // Server-streaming calls (Simulate, RunSweep, WatchJob) open at once; each
+  // holds a queue of at most a few batches (service/stream_slots.h).
+  uint32_t max_concurrent_streams = 64;
   // Bytes one job may store (its results with their histories, by the bound
   // of job_cost.h at SubmitJob, and as they are written), and all jobs in the
   // job database together (what it holds plus what running jobs may add).

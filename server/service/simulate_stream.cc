@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <memory>
 #include <string>
 #include <utility>
@@ -15,6 +16,7 @@
 #include "service/rpc_errors.h"
 #include "service/stop_sink.h"
 #include "service/stream_outlet.h"
+#include "service/stream_slots.h"
 #include "solver/simulation.h"
 #include "solver/work_bound.h"
 
@@ -41,6 +43,9 @@ uint32_t DefaultBatchSize(size_t channels) {
 }
 // Bytes a SampleBatch message adds to its data (tags, sequence, counts).
 constexpr uint64_t kBatchOverheadBytes = 64;
+// Events held for the batch that reaches their step: beyond this many the
+// partial batch leaves early (~200 KiB per stream at most).
+constexpr size_t kMaxPendingEvents = 4096;
 
 using Outlet = StreamOutlet<v1::SimulateResponse>;
 
@@ -119,7 +124,7 @@ class SimulateCall : public std::enable_shared_from_this<SimulateCall> {
       if (!stopped_) stopped_ = !call_->OnEvent(event, &events_seen_);
     }
     bool ShouldStop() override {
-      if (!stopped_) stopped_ = !call_->FlushIfDue();
+      if (!stopped_) stopped_ = !call_->EmitIfDue();
       return stopped_ || call_->outlet_->cancel_flag()->load(std::memory_order_relaxed);
     }
 
@@ -129,7 +134,7 @@ class SimulateCall : public std::enable_shared_from_this<SimulateCall> {
     uint64_t events_seen_ = 0;
   };
 
-  enum class Outcome { kRunning, kParked, kCancelled, kLimit };
+  enum class Outcome { kRunning, kParked, kCancelled, kLimit, kStalled };
 
   void Produce() {
     if (outlet_->cancelled()) return CloseCancelled();
@@ -137,6 +142,7 @@ class SimulateCall : public std::enable_shared_from_this<SimulateCall> {
     if (!header_sent_ && !SendHeader()) return;
 
     batch_.Clear();
+    pending_events_.clear();
     Sink sink(this);
     Result<Summary> result = Simulate(scenario_, &sink);
     if (!result.ok()) return outlet_->Close(ToGrpcStatus(result.status(), "scenario"));
@@ -150,11 +156,19 @@ class SimulateCall : public std::enable_shared_from_this<SimulateCall> {
             "max_samples_per_call", "the stream would send more than " +
                                         std::to_string(env_.limits.max_samples_per_call) +
                                         " samples"));
+      case Outcome::kStalled:
+        return outlet_->Close(ResourceExhausted(
+            "stream_stall_timeout",
+            "the reader took no message for " + std::to_string(env_.stream_stall_timeout.count()) +
+                " ms after the run had been restarted " + std::to_string(restarts_) +
+                " times for it (max_stream_restarts); resume with resume_from_sample = " +
+                std::to_string(next_sample_)));
       case Outcome::kRunning:
         break;
     }
     if (outlet_->cancelled() || result->status == RunStatus::kCancelled) return CloseCancelled();
     if (batch_.count() > 0) EmitBatch(/*force=*/true);
+    EmitEvents(pending_events_.size(), /*force=*/true);  // past the last sample
     v1::SimulateResponse summary;
     *summary.mutable_summary() = convert::ToMessage(*result);
     summary.mutable_summary()->set_label(label_);
@@ -211,28 +225,62 @@ class SimulateCall : public std::enable_shared_from_this<SimulateCall> {
       outcome_ = Outcome::kLimit;
       return false;
     }
+    if (batch_.full() && !EmitBatch(/*force=*/false)) return false;  // not polled since
     if (batch_.count() == 0) batch_deadline_ns_ = CoarseNowNanoseconds() + max_latency_ns_;
     batch_.Append(sample);
-    return !batch_.full() || EmitBatch(/*force=*/false);
+    return true;
   }
 
-  // The flush interval: a batch whose oldest sample has waited
-  // max_batch_latency_s leaves before it is full. Polled once per step
-  // (between steps); false ends the run as OnSample's does.
-  bool FlushIfDue() {
-    if (batch_.count() == 0 || CoarseNowNanoseconds() < batch_deadline_ns_) return true;
+  // Polled once per step, after the step's sample and events: a full batch
+  // leaves here (so that it carries the count of its step's events), and so
+  // does one whose oldest sample has waited max_batch_latency_s (the flush
+  // interval). False ends the run as OnSample's does.
+  bool EmitIfDue() {
+    if (batch_.count() == 0) return true;
+    if (!batch_.full() && CoarseNowNanoseconds() < batch_deadline_ns_) return true;
     return EmitBatch(/*force=*/false);
   }
 
+  // Events follow the batch that reaches their step (its last sample's step
+  // >= the event's; SampleBatch.events_following counts them), those past
+  // the last sample precede the summary. A client that resumes from the end
+  // of its last complete batch (with its events) gets the events after that
+  // batch's last sample: none twice, none lost. An event of a batch that has
+  // already left (a rerun after a park) goes at once.
   bool OnEvent(const Event& event, uint64_t* events_seen) {
     if (!include_events_) return true;
-    if (static_cast<uint64_t>(std::max<long>(0, event.step)) < resume_from_ * decimation_)
-      return true;
+    const uint64_t step = static_cast<uint64_t>(std::max<long>(0, event.step));
+    if (resume_from_ > 0 && step <= LastStepOf(resume_from_)) return true;
     if ((*events_seen)++ < events_sent_) return true;  // sent before a park
-    v1::SimulateResponse response;
-    *response.mutable_event() = ToEventMessage(event);
-    if (!Emit(std::move(response), /*force=*/false)) return false;
-    ++events_sent_;
+    pending_events_.push_back(ToEventMessage(event));
+    if (next_sample_ > resume_from_ && step <= LastStepOf(next_sample_))
+      return EmitEvents(pending_events_.size(), /*force=*/false);
+    if (pending_events_.size() < kMaxPendingEvents) return true;
+    // Too many held: the partial batch leaves now; events past its last
+    // sample (a decimation gap of thousands of events) go without it.
+    if (batch_.count() > 0 && !EmitBatch(/*force=*/false)) return false;
+    return EmitEvents(pending_events_.size(), /*force=*/false);
+  }
+
+  // The step of the last sample before decimated sample `end` (end > 0).
+  uint64_t LastStepOf(uint64_t end) const { return (end - 1) * decimation_; }
+
+  // Pending events with a step up to `last_step`, in order.
+  size_t EventsUpTo(uint64_t last_step) const {
+    size_t n = 0;
+    while (n < pending_events_.size() && pending_events_[n].step() <= last_step) ++n;
+    return n;
+  }
+
+  // Sends the first `count` pending events.
+  bool EmitEvents(size_t count, bool force) {
+    for (; count > 0; --count) {
+      v1::SimulateResponse response;
+      *response.mutable_event() = std::move(pending_events_.front());
+      pending_events_.pop_front();
+      if (!Emit(std::move(response), force)) return false;  // recomputed by the rerun
+      ++events_sent_;
+    }
     return true;
   }
 
@@ -242,11 +290,13 @@ class SimulateCall : public std::enable_shared_from_this<SimulateCall> {
     batch->set_sequence(sequence_);
     batch->set_first_sample(next_sample_);
     const uint32_t count = batch_.count();
+    const size_t events = EventsUpTo(LastStepOf(next_sample_ + count));
+    batch->set_events_following(static_cast<uint32_t>(events));
     batch_.MoveInto(batch);
     if (!Emit(std::move(response), force)) return false;  // the samples are recomputed on resume
     ++sequence_;
     next_sample_ += count;
-    return true;
+    return EmitEvents(events, force);
   }
 
   // Pushes, waiting a little for a slow reader; false (with outcome_ set)
@@ -258,9 +308,19 @@ class SimulateCall : public std::enable_shared_from_this<SimulateCall> {
       return outlet_->Push(std::move(response), true, /*defer_write=*/false) || Cancelled();
     while (!outlet_->Push(std::move(response), false)) {
       if (outlet_->cancelled()) return Cancelled();
-      if (!outlet_->WaitForSpace(env_.park_after)) {
-        if (outlet_->cancelled()) return Cancelled();
+      if (outlet_->WaitForSpace(env_.park_after)) continue;
+      if (outlet_->cancelled()) return Cancelled();
+      // Bounded replay: a park frees the worker but its resume recomputes
+      // from t = 0, so a stream parks at most max_stream_restarts times (its
+      // CPU <= 1 + that many runs); then its run waits for the reader on
+      // its worker, up to stream_stall_timeout for each message.
+      if (restarts_ < env_.max_stream_restarts) {
         outcome_ = Outcome::kParked;
+        return false;
+      }
+      if (!outlet_->WaitForSpace(env_.stream_stall_timeout)) {
+        if (outlet_->cancelled()) return Cancelled();
+        outcome_ = Outcome::kStalled;
         return false;
       }
     }
@@ -273,6 +333,7 @@ class SimulateCall : public std::enable_shared_from_this<SimulateCall> {
   }
 
   void Park() {
+    ++restarts_;
     Log(LogLevel::kDebug, "stream parked",
         {{"method", "Simulate"}, {"next_sample", std::to_string(next_sample_)}});
     auto self = shared_from_this();
@@ -298,10 +359,12 @@ class SimulateCall : public std::enable_shared_from_this<SimulateCall> {
   ColumnBatch batch_;
   uint32_t decimation_ = 1;
   bool header_sent_ = false;
-  uint64_t next_sample_;           // first decimated sample not yet sent
-  uint64_t sequence_ = 0;          // next batch's sequence number
-  uint64_t events_sent_ = 0;       // events sent in this call
-  int64_t batch_deadline_ns_ = 0;  // CoarseNowNanoseconds() by which batch_ leaves
+  uint64_t next_sample_;                  // first decimated sample not yet sent
+  uint64_t sequence_ = 0;                 // next batch's sequence number
+  uint64_t events_sent_ = 0;              // events sent in this call
+  int64_t batch_deadline_ns_ = 0;         // CoarseNowNanoseconds() by which batch_ leaves
+  uint32_t restarts_ = 0;                 // parks so far (each resume reruns from t = 0)
+  std::deque<v1::Event> pending_events_;  // of this run, waiting for their batch
   Outcome outcome_ = Outcome::kRunning;
 };
 
@@ -361,10 +424,10 @@ grpc::ServerWriteReactor<v1::SimulateResponse>* StartSimulate(grpc::CallbackServ
                                                               const v1::SimulateRequest& request,
                                                               const ServiceEnvironment& env) {
   (void)context;
-  auto record = std::make_shared<CallRecord>("Simulate", 1);
-  Outlet::Endpoints ends = Outlet::Create(env.stream_queue_messages, env.writer,
-                                          [record](const grpc::Status& s) { record->Done(s); });
-
+  OpenedStream<Outlet> opened =
+      OpenStream<Outlet>(env, std::make_shared<CallRecord>("Simulate", 1));
+  Outlet::Endpoints& ends = opened.ends;
+  if (!opened.admitted) return ends.reactor;
   grpc::Status s = Guard("Simulate", [&] { BeginSimulate(request, env, ends.outlet); });
   if (!s.ok()) ends.outlet->Close(std::move(s));
   return ends.reactor;

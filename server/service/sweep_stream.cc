@@ -14,6 +14,7 @@
 #include "service/progress_clock.h"
 #include "service/rpc_errors.h"
 #include "service/stream_outlet.h"
+#include "service/stream_slots.h"
 #include "service/sweep_plan.h"
 #include "service/task_window.h"
 #include "sync/mutex.h"
@@ -175,8 +176,9 @@ grpc::ServerWriteReactor<v1::SweepResponse>* StartRunSweep(grpc::CallbackServerC
                                                            const v1::SweepRequest& request,
                                                            const ServiceEnvironment& env) {
   auto record = std::make_shared<CallRecord>("RunSweep", 0);
-  Outlet::Endpoints ends = Outlet::Create(env.stream_queue_messages, env.writer,
-                                          [record](const grpc::Status& s) { record->Done(s); });
+  OpenedStream<Outlet> opened = OpenStream<Outlet>(env, record);
+  Outlet::Endpoints& ends = opened.ends;
+  if (!opened.admitted) return ends.reactor;
   grpc::Status s =
       Guard("RunSweep", [&] { BeginRunSweep(request, env, ends.outlet, record.get()); });
   if (!s.ok()) ends.outlet->Close(std::move(s));

@@ -10,6 +10,7 @@ add_dependencies(swingplate_service_test_support swingplate-server)
 foreach(test
     simulate_stream_test
     simulate_flush_test
+    slow_reader_test
     errors_and_limits_test
     cancel_and_concurrency_test
     sweep_test

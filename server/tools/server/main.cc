@@ -109,6 +109,20 @@ int main(int argc, char** argv) {
   app.add_option("--max-scenarios-per-evaluate", limits.max_scenarios_per_evaluate,
                  "solver runs per Evaluate call (2 more per sensitivity parameter)")
       ->capture_default_str();
+  app.add_option("--max-concurrent-streams", limits.max_concurrent_streams,
+                 "Simulate, RunSweep and WatchJob streams open at once")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--max-stream-restarts", options.max_stream_restarts,
+                 "times a Simulate stream's run restarts from t = 0 for a stalled reader (then "
+                 "it waits for the reader on its worker)")
+      ->capture_default_str();
+  double stall_timeout_s = 30.0;
+  app.add_option("--stream-stall-timeout", stall_timeout_s,
+                 "seconds a Simulate stream waits for a reader that takes nothing, after its "
+                 "restarts, before it fails with RESOURCE_EXHAUSTED")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 3600.0));
   app.add_option("--max-job-bytes", limits.max_job_bytes,
                  "bytes one job may store (its results and histories; SubmitJob checks the "
                  "job's bound first)")
@@ -136,6 +150,8 @@ int main(int argc, char** argv) {
   TuneMalloc();
   options.max_connection_age =
       std::chrono::milliseconds(static_cast<long>(max_connection_age_s * 1000));
+  options.stream_stall_timeout =
+      std::chrono::milliseconds(static_cast<long>(stall_timeout_s * 1000));
 
   if (!InstallSignalHandlers()) {
     std::cerr << "swingplate-server: cannot install signal handlers\n";

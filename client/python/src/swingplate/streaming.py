@@ -1,8 +1,10 @@
 """Streaming a simulation: SimulationStream iterates the Simulate stream's
 sample batches as they arrive (for live plots) and keeps the header, events
 and summary. If the connection drops (UNAVAILABLE), it asks for the rest with
-resume_from_sample = the next sample it expects: the run is deterministic, so
-nothing is lost or repeated, wherever the new call lands.
+resume_from_sample = the end of its last complete batch (a batch is complete
+once the events_following events after it have arrived): the run is
+deterministic, so nothing is lost or repeated, wherever the new call lands
+(samples it already yielded from an incomplete batch are not yielded again).
 
 Thread safety: one SimulationStream is iterated by one thread; cancel() may
 be called from another.
@@ -49,6 +51,9 @@ class SimulationStream:
         self.summary: Optional[scenario_pb2.Summary] = None
         self.resumes = 0
         self.next_sample = request.resume_from_sample
+        self._resume_from = request.resume_from_sample  # end of the last complete batch
+        self._batch_end = request.resume_from_sample    # end of the last batch received
+        self._missing_events = 0                        # events it still owes
         self._iterated = False
 
     def cancel(self) -> None:
@@ -66,7 +71,7 @@ class SimulationStream:
     def _open(self):
         request = service_pb2.SimulateRequest()
         request.CopyFrom(self._request)
-        request.resume_from_sample = self.next_sample
+        request.resume_from_sample = self._resume_from
         with self._lock:
             if self._cancelled:
                 return None
@@ -86,12 +91,19 @@ class SimulationStream:
                     kind = response.WhichOneof("payload")
                     if kind == "batch":
                         batch = response.batch
-                        if batch.first_sample != self.next_sample:
+                        if batch.first_sample > self.next_sample:
                             raise ProtocolError(f"expected sample {self.next_sample}, the server sent "
                                                 f"{batch.first_sample}", _METHOD)
-                        data = batch_array(batch, len(self.channels))
-                        self.next_sample += batch.count
-                        yield Batch(batch.sequence, batch.first_sample, data, self.channels)
+                        self._batch_end = batch.first_sample + batch.count
+                        self._missing_events = batch.events_following
+                        if self._missing_events == 0:
+                            self._resume_from = self._batch_end
+                        skip = self.next_sample - batch.first_sample  # yielded before a resume
+                        if skip < batch.count:
+                            data = batch_array(batch, len(self.channels))[:, skip:]
+                            self.next_sample = self._batch_end
+                            yield Batch(batch.sequence, self.next_sample - data.shape[1], data,
+                                        self.channels)
                     elif kind == "header":
                         if self.header is None:
                             self.header = response.header
@@ -99,6 +111,10 @@ class SimulationStream:
                     elif kind == "event":
                         if not _seen(self.events, response.event):
                             self.events.append(response.event)
+                        if self._missing_events > 0:
+                            self._missing_events -= 1
+                            if self._missing_events == 0:
+                                self._resume_from = self._batch_end
                     elif kind == "summary":
                         self.summary = response.summary
                 if self.summary is None:

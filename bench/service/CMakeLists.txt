@@ -9,3 +9,8 @@ if(TARGET swingplate_health_proto)
   target_compile_definitions(service_benchmark PRIVATE SWINGPLATE_BENCH_HEALTH=1)
 endif()
 target_compile_options(service_benchmark PRIVATE ${SWINGPLATE_WARNINGS})
+
+# Simulate's full-resolution overhead over the in-library solve (Google Benchmark).
+add_executable(simulate_overhead_benchmark simulate_overhead_benchmark.cc)
+target_link_libraries(simulate_overhead_benchmark PRIVATE swingplate_service benchmark::benchmark)
+target_compile_options(simulate_overhead_benchmark PRIVATE ${SWINGPLATE_WARNINGS})

@@ -10,6 +10,7 @@
 #include "service/call_log.h"
 #include "service/rpc_errors.h"
 #include "service/stream_outlet.h"
+#include "service/stream_slots.h"
 #include "text/excerpt.h"
 
 namespace swingplate::service {
@@ -191,10 +192,10 @@ grpc::ServerWriteReactor<v1::JobUpdate>* JobServiceImpl::WatchJob(
     if (grpc::Status s = env_->auth->Authenticate(*context, &caller); !s.ok()) {
       return RefusedStream<v1::JobUpdate>("WatchJob", std::move(s));
     }
-    auto record = std::make_shared<CallRecord>("WatchJob", 0);
-    WatchOutlet::Endpoints ends =
-        WatchOutlet::Create(env_->stream_queue_messages, env_->writer,
-                            [record](const grpc::Status& s) { record->Done(s); });
+    OpenedStream<WatchOutlet> opened =
+        OpenStream<WatchOutlet>(*env_, std::make_shared<CallRecord>("WatchJob", 0));
+    WatchOutlet::Endpoints& ends = opened.ends;
+    if (!opened.admitted) return ends.reactor;
     grpc::Status s = Guard("WatchJob", [&] {
       auto call = std::make_shared<WatchCall>(manager_, env_, std::move(caller), request->job_id(),
                                               request->from_index(), ends.outlet);

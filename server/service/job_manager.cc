@@ -162,8 +162,8 @@ void JobManager::ApplyRetention() {
     // A job whose finish time is unknown (0: a record written before it was
     // stored; sorted first) is never old: only the size limit removes it.
     const bool unknown = job.finished_unix_s <= 0;
-    const bool old = retention_.max_age_s > 0 && !unknown &&
-                     now - job.finished_unix_s > retention_.max_age_s;
+    const bool old =
+        retention_.max_age_s > 0 && !unknown && now - job.finished_unix_s > retention_.max_age_s;
     const bool over = retention_.max_bytes > 0 && bytes > retention_.max_bytes;
     if (!old && !over) {
       if (unknown) continue;

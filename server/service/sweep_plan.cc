@@ -66,6 +66,11 @@ grpc::Status SweepPlan::Build(const v1::SweepSpec& spec, std::string_view prefix
   p.base_ = spec.base();
   p.zip_ = spec.combination() == v1::COMBINATION_ZIP;
   Violations violations;
+  if (!v1::Combination_IsValid(spec.combination())) {  // it was taken as cartesian
+    violations.Add(JoinFieldPath(prefix, "combination"),
+                   "unknown Combination value " + std::to_string(spec.combination()));
+    return violations.ToStatus();
+  }
   if (spec.scenarios_size() > 0) {
     if (spec.axes_size() > 0) {
       violations.Add(JoinFieldPath(prefix, "scenarios"), "an explicit list excludes axes");

@@ -130,6 +130,11 @@ TEST_F(ErrorsTest, InvalidSweeps) {
   request.mutable_sweep()->set_combination(v1::COMBINATION_ZIP);  // 3 vs 1 values
   ExpectBadRequest(Sweep(request), "sweep.axes[1]");
 
+  // An unknown combination is refused (it was taken as cartesian).
+  v1::SweepRequest unknown_combination = request;
+  unknown_combination.mutable_sweep()->set_combination(static_cast<v1::Combination>(18));
+  ExpectBadRequest(Sweep(unknown_combination), "sweep.combination");
+
   // A problem of the base scenario is reported under sweep.base.
   request.mutable_sweep()->set_combination(v1::COMBINATION_CARTESIAN);
   request.mutable_sweep()->mutable_base()->mutable_model()->set_gravity_m_s2(-1);

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "service/rpc_errors.h"
+#include "solver/work_bound.h"
 
 namespace swingplate::service {
 
@@ -26,11 +27,11 @@ double SimulatedTimeBound(const Scenario& scenario) {
                                                                : scenario.stop.max_time;
 }
 
-double StepCountBound(const Scenario& scenario) {
-  const double step = scenario.solver.integrator == IntegratorKind::kRungeKutta4
-                          ? scenario.solver.step
-                          : scenario.solver.max_step;
-  return SimulatedTimeBound(scenario) / step;
+uint64_t StepCountBound(const Scenario& scenario) {
+  if (scenario.solver.integrator == IntegratorKind::kRungeKutta4) {
+    return WorstCaseWork(scenario).attempts;
+  }
+  return SaturatingCeil(SimulatedTimeBound(scenario) / scenario.solver.max_step);
 }
 
 grpc::Status CheckRunLimits(const Scenario& scenario, const ServiceLimits& limits,
@@ -41,10 +42,10 @@ grpc::Status CheckRunLimits(const Scenario& scenario, const ServiceLimits& limit
                              std::string(where) + " simulates up to " + FormatNumber(time) +
                                  " s, limit " + FormatNumber(limits.max_simulated_time_s) + " s");
   }
-  const double steps = StepCountBound(scenario);
-  if (steps > static_cast<double>(limits.max_samples_per_call)) {
+  const uint64_t steps = StepCountBound(scenario);
+  if (steps > limits.max_samples_per_call) {
     return ResourceExhausted("max_samples_per_call",
-                             std::string(where) + " computes about " + FormatNumber(steps) +
+                             std::string(where) + " computes up to " + std::to_string(steps) +
                                  " steps, limit " + std::to_string(limits.max_samples_per_call));
   }
   return grpc::Status::OK;

@@ -48,8 +48,11 @@ struct ServiceLimits {
 // The longest simulated time of a run: final_time (STOP_FINAL_TIME) or the
 // semicycle stops' max_time.
 double SimulatedTimeBound(const Scenario& scenario);
-// Steps the run computes at least (RK4: exactly, DP45: with max_step).
-double StepCountBound(const Scenario& scenario);
+// Steps the run computes, saturating (no out-of-range conversion for
+// step_s = 1e-300): RK4 the solver's worst case (solver/work_bound.h: at most
+// its step budget); DP45 at least T / max_step (its worst case is the step
+// budget solver.max_step_attempts, not checked against the sample limit here).
+uint64_t StepCountBound(const Scenario& scenario);
 
 // RESOURCE_EXHAUSTED when one scenario's run is over max_simulated_time_s or
 // would compute more than max_samples_per_call steps; `where` names the

@@ -148,6 +148,14 @@ TEST_F(ErrorsTest, LimitsAnswerResourceExhaustedNamingTheLimit) {
   request.mutable_scenario()->mutable_solver()->set_step_s(1e-4);  // 200,000 steps, limit 100,000
   ExpectQuotaFailure(ReadSimulate(server_->sim(), request).status, "max_samples_per_call");
 
+  // A step far below any useful one: the bound saturates at the step budget
+  // (solver.max_step_attempts, default 1e8) instead of an out-of-range cast.
+  request.mutable_scenario()->mutable_solver()->set_step_s(1e-300);
+  const grpc::Status tiny = ReadSimulate(server_->sim(), request).status;
+  ExpectQuotaFailure(tiny, "max_samples_per_call");
+  EXPECT_NE(tiny.error_message().find("up to 100000000 steps"), std::string::npos)
+      << tiny.error_message();
+
   *request.mutable_scenario() = ScenarioMessage(0.05);
   request.set_batch_size(8192);  // 8192 x 39 x 8 bytes > 1 MiB
   ExpectQuotaFailure(ReadSimulate(server_->sim(), request).status, "max_message_bytes");

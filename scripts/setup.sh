@@ -12,6 +12,7 @@ PACKAGES=(
   libgrpc++-dev protobuf-compiler-grpc protobuf-compiler libprotobuf-dev grpc-proto
   libcpp-httplib-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  openssl
   python3 python3-venv python3-pip python3-setuptools python3-wheel
   python3-grpcio python3-protobuf python3-numpy python3-pytest python3-pytest-timeout
   python3-matplotlib python3-scipy python3-tqdm python3-yaml

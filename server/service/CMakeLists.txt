@@ -14,6 +14,7 @@ target_compile_options(swingplate_request_plan PRIVATE ${SWINGPLATE_WARNINGS})
 # The gRPC service layer: handlers, worker pool, streaming, sweeps, jobs and
 # their SQLite store. Depends on the converter (proto <-> solver) and the solver.
 add_library(swingplate_service STATIC
+  authenticator.cc
   call_guard.cc
   call_log.cc
   column_batch.cc
@@ -36,6 +37,7 @@ add_library(swingplate_service STATIC
   sqlite_job_store.cc
   sweep_stream.cc
   task_window.cc
+  token_file.cc
   worker_pool.cc
 )
 target_include_directories(swingplate_service PUBLIC ${PROJECT_SOURCE_DIR}/server)

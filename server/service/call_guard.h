@@ -68,6 +68,14 @@ grpc::ServerWriteReactor<Response>* FailedStream(grpc::Status status) {
   return new Failed(std::move(status));
 }
 
+// A server stream refused before it started (by authentication, or when
+// `start` threw): logs the call record of `method` and ends it with `status`.
+template <typename Response>
+grpc::ServerWriteReactor<Response>* RefusedStream(std::string_view method, grpc::Status status) {
+  CallRecord(method, 0).Done(status);
+  return FailedStream<Response>(std::move(status));
+}
+
 // For handlers that hand their call to a reactor of their own: returns the
 // reactor `start` made, or, when `start` threw before it had one, a reactor
 // that ends the call with the exception's status (and logs the call record).
@@ -86,8 +94,7 @@ grpc::ServerWriteReactor<Response>* GuardStreamStart(std::string_view method, St
   grpc::ServerWriteReactor<Response>* reactor = nullptr;
   const grpc::Status status = Guard(method, [&] { reactor = start(); });
   if (reactor != nullptr) return reactor;
-  CallRecord(method, 0).Done(status);
-  return FailedStream<Response>(status);
+  return RefusedStream<Response>(method, status);
 }
 
 }  // namespace swingplate::service

@@ -183,7 +183,8 @@ grpc::Status JobManager::CheckStoreQuota(const JobCost& cost) {
           "; wait for running jobs, or for finished ones to be removed (retention)");
 }
 
-grpc::Status JobManager::Submit(const v1::SubmitJobRequest& request, v1::Job* job) {
+grpc::Status JobManager::Submit(const v1::SubmitJobRequest& request, const std::string& owner,
+                                v1::Job* job) {
   if (request.request_id().empty()) {
     return InvalidArgument("request_id", "is required (a client-chosen idempotency key)");
   }
@@ -199,7 +200,7 @@ grpc::Status JobManager::Submit(const v1::SubmitJobRequest& request, v1::Job* jo
     *out = existing.job;
     return grpc::Status::OK;
   };
-  Result<std::optional<StoredJob>> existing = store_->FindByRequestId(request.request_id());
+  Result<std::optional<StoredJob>> existing = store_->FindByRequestId(owner, request.request_id());
   if (!existing.ok()) return FromStore(existing.status());
   if (existing->has_value()) return same_request(**existing, job);
 
@@ -220,6 +221,7 @@ grpc::Status JobManager::Submit(const v1::SubmitJobRequest& request, v1::Job* jo
   if (grpc::Status s = CheckStoreQuota(cost); !s.ok()) return s;
   StoredJob stored;
   stored.request = request;
+  stored.owner = owner;
   stored.job.set_job_id(NewJobId());
   stored.job.set_request_id(request.request_id());
   stored.job.set_label(request.label());
@@ -231,7 +233,7 @@ grpc::Status JobManager::Submit(const v1::SubmitJobRequest& request, v1::Job* jo
   if (!created->second) return same_request(created->first, job);  // a concurrent twin won
   if (Status s = Start(created->first); !s.ok()) return FromStore(s);
   Log(LogLevel::kInfo, "job submitted",
-      {{"job_id", stored.job.job_id()}, {"points", std::to_string(plan.size())}});
+      {{"job_id", stored.job.job_id()}, {"owner", owner}, {"points", std::to_string(plan.size())}});
   Result<std::optional<StoredJob>> now = store_->GetJob(stored.job.job_id());
   *job = now.ok() && now->has_value() ? (*now)->job : stored.job;
   return grpc::Status::OK;

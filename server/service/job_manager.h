@@ -43,10 +43,10 @@ class JobManager {
   JobManager(JobStore* store, const ServiceEnvironment* env);
   ~JobManager();  // Pause()s
 
-  // Validates the request (every point), then creates the job or, for a known
-  // request_id, returns the existing one. Slow for big sweeps: call it on a
-  // worker, not on a gRPC thread.
-  grpc::Status Submit(const v1::SubmitJobRequest& request, v1::Job* job);
+  // Validates the request (every point), then creates the job owned by
+  // `owner` or, for a request_id `owner` used before, returns the existing
+  // one. Slow for big sweeps: call it on a worker, not on a gRPC thread.
+  grpc::Status Submit(const v1::SubmitJobRequest& request, const std::string& owner, v1::Job* job);
   grpc::Status Cancel(const std::string& job_id, v1::Job* job);
 
   // Restarts every unfinished job found in the store.

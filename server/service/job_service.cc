@@ -5,6 +5,7 @@
 #include <string>
 #include <utility>
 
+#include "service/authenticator.h"
 #include "service/call_guard.h"
 #include "service/call_log.h"
 #include "service/rpc_errors.h"
@@ -26,11 +27,13 @@ grpc::Status NotFound(const std::string& job_id) {
   return grpc::Status(grpc::StatusCode::NOT_FOUND, "job_id: no job " + Excerpt(job_id));
 }
 
-// Reads the job or answers NOT_FOUND / the store's error.
-grpc::Status LoadJob(JobStore* store, const std::string& job_id, v1::Job* job) {
+// Reads the job or answers NOT_FOUND / the store's error. Someone else's job
+// is NOT_FOUND too: a job id tells nothing about other principals' jobs.
+grpc::Status LoadJob(JobStore* store, const std::string& job_id, const Principal& caller,
+                     v1::Job* job) {
   Result<std::optional<StoredJob>> stored = store->GetJob(job_id);
   if (!stored.ok()) return ToGrpcStatus(stored.status(), "");
-  if (!stored->has_value()) return NotFound(job_id);
+  if (!stored->has_value() || !MayAccess(caller, (*stored)->owner)) return NotFound(job_id);
   *job = (*stored)->job;
   return grpc::Status::OK;
 }
@@ -39,10 +42,11 @@ using WatchOutlet = StreamOutlet<v1::JobUpdate>;
 
 class WatchCall : public std::enable_shared_from_this<WatchCall> {
  public:
-  WatchCall(JobManager* manager, const ServiceEnvironment* env, std::string job_id, uint64_t from,
-            std::shared_ptr<WatchOutlet> outlet)
+  WatchCall(JobManager* manager, const ServiceEnvironment* env, Principal caller,
+            std::string job_id, uint64_t from, std::shared_ptr<WatchOutlet> outlet)
       : manager_(manager),
         env_(env),
+        caller_(std::move(caller)),
         job_id_(std::move(job_id)),
         next_(from),
         outlet_(std::move(outlet)) {}
@@ -80,7 +84,8 @@ class WatchCall : public std::enable_shared_from_this<WatchCall> {
     if (outlet_->cancelled())
       return Close(grpc::Status(grpc::StatusCode::CANCELLED, "call cancelled"));
     v1::Job job;
-    if (grpc::Status s = LoadJob(manager_->store(), job_id_, &job); !s.ok()) return Close(s);
+    if (grpc::Status s = LoadJob(manager_->store(), job_id_, caller_, &job); !s.ok())
+      return Close(s);
     if (!sent_first_) {
       v1::JobUpdate first;
       *first.mutable_job() = job;
@@ -130,6 +135,7 @@ class WatchCall : public std::enable_shared_from_this<WatchCall> {
 
   JobManager* manager_;
   const ServiceEnvironment* env_;
+  const Principal caller_;
   const std::string job_id_;
   uint64_t next_;  // next arrival index to send
   std::shared_ptr<WatchOutlet> outlet_;
@@ -145,15 +151,21 @@ grpc::ServerUnaryReactor* JobServiceImpl::SubmitJob(grpc::CallbackServerContext*
                                                     const v1::SubmitJobRequest* request,
                                                     v1::Job* response) {
   return GuardUnaryStart(context, "SubmitJob", [&] {
+    Principal caller;
+    if (grpc::Status s = env_->auth->Authenticate(*context, &caller); !s.ok()) {
+      return FinishUnary(context, "SubmitJob", [&] { return s; });
+    }
     grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
     auto record = std::make_shared<CallRecord>("SubmitJob", 0);
     JobManager* manager = manager_;
-    const bool queued = env_->control->Submit([manager, request, response, reactor, record] {
-      grpc::Status s = Guard("SubmitJob", [&] { return manager->Submit(*request, response); });
-      record->set_scenarios(response->progress().total());
-      record->Done(s);
-      reactor->Finish(s);
-    });
+    const bool queued =
+        env_->control->Submit([manager, request, response, reactor, record, owner = caller.name] {
+          grpc::Status s =
+              Guard("SubmitJob", [&] { return manager->Submit(*request, owner, response); });
+          record->set_scenarios(response->progress().total());
+          record->Done(s);
+          reactor->Finish(s);
+        });
     if (!queued) {
       grpc::Status s(grpc::StatusCode::UNAVAILABLE, "server is shutting down");
       record->Done(s);
@@ -166,19 +178,26 @@ grpc::ServerUnaryReactor* JobServiceImpl::SubmitJob(grpc::CallbackServerContext*
 grpc::ServerUnaryReactor* JobServiceImpl::GetJob(grpc::CallbackServerContext* context,
                                                  const v1::GetJobRequest* request,
                                                  v1::Job* response) {
-  return FinishUnary(context, "GetJob",
-                     [&] { return LoadJob(manager_->store(), request->job_id(), response); });
+  return FinishUnary(context, "GetJob", [&] {
+    Principal caller;
+    if (grpc::Status s = env_->auth->Authenticate(*context, &caller); !s.ok()) return s;
+    return LoadJob(manager_->store(), request->job_id(), caller, response);
+  });
 }
 
 grpc::ServerWriteReactor<v1::JobUpdate>* JobServiceImpl::WatchJob(
-    grpc::CallbackServerContext* /*context*/, const v1::WatchJobRequest* request) {
+    grpc::CallbackServerContext* context, const v1::WatchJobRequest* request) {
   return GuardStreamStart<v1::JobUpdate>("WatchJob", [&] {
+    Principal caller;
+    if (grpc::Status s = env_->auth->Authenticate(*context, &caller); !s.ok()) {
+      return RefusedStream<v1::JobUpdate>("WatchJob", std::move(s));
+    }
     OpenedStream<WatchOutlet> opened =
         OpenStream<WatchOutlet>(*env_, std::make_shared<CallRecord>("WatchJob", 0));
     WatchOutlet::Endpoints& ends = opened.ends;
     if (!opened.admitted) return ends.reactor;
     grpc::Status s = Guard("WatchJob", [&] {
-      auto call = std::make_shared<WatchCall>(manager_, env_, request->job_id(),
+      auto call = std::make_shared<WatchCall>(manager_, env_, std::move(caller), request->job_id(),
                                               request->from_index(), ends.outlet);
       call->Start();
     });
@@ -190,14 +209,22 @@ grpc::ServerWriteReactor<v1::JobUpdate>* JobServiceImpl::WatchJob(
 grpc::ServerUnaryReactor* JobServiceImpl::CancelJob(grpc::CallbackServerContext* context,
                                                     const v1::CancelJobRequest* request,
                                                     v1::Job* response) {
-  return FinishUnary(context, "CancelJob",
-                     [&] { return manager_->Cancel(request->job_id(), response); });
+  return FinishUnary(context, "CancelJob", [&] {
+    Principal caller;
+    if (grpc::Status s = env_->auth->Authenticate(*context, &caller); !s.ok()) return s;
+    // The owner never changes, so checking it before the cancel is enough.
+    if (grpc::Status s = LoadJob(manager_->store(), request->job_id(), caller, response); !s.ok())
+      return s;
+    return manager_->Cancel(request->job_id(), response);
+  });
 }
 
 grpc::ServerUnaryReactor* JobServiceImpl::ListJobs(grpc::CallbackServerContext* context,
                                                    const v1::ListJobsRequest* request,
                                                    v1::ListJobsResponse* response) {
   return FinishUnary(context, "ListJobs", [&] {
+    Principal caller;
+    if (grpc::Status s = env_->auth->Authenticate(*context, &caller); !s.ok()) return s;
     const uint32_t page_size =
         request->page_size() == 0 ? kDefaultListPageSize : request->page_size();
     if (page_size > kMaxListPageSize) return InvalidArgument("page_size", "must be <= 1000");
@@ -205,8 +232,9 @@ grpc::ServerUnaryReactor* JobServiceImpl::ListJobs(grpc::CallbackServerContext* 
       return InvalidArgument("state", "unknown JobState value " + std::to_string(request->state()) +
                                           " (0 = any state)");
     }
-    Result<JobPage> page =
-        manager_->store()->ListJobs(request->state(), page_size, request->page_token());
+    Result<JobPage> page = manager_->store()->ListJobs(
+        request->state(), page_size, request->page_token(),
+        caller.admin ? std::nullopt : std::optional<std::string_view>(caller.name));
     if (!page.ok()) return ToGrpcStatus(page.status(), "");
     for (v1::Job& job : page->jobs) *response->add_jobs() = std::move(job);
     response->set_next_page_token(page->next_page_token);
@@ -218,10 +246,13 @@ grpc::ServerUnaryReactor* JobServiceImpl::GetJobResults(grpc::CallbackServerCont
                                                         const v1::GetJobResultsRequest* request,
                                                         v1::GetJobResultsResponse* response) {
   return FinishUnary(context, "GetJobResults", [&] {
+    Principal caller;
+    if (grpc::Status s = env_->auth->Authenticate(*context, &caller); !s.ok()) return s;
     const uint32_t page_size =
         request->page_size() == 0 ? kDefaultResultsPageSize : request->page_size();
     if (page_size > kMaxResultsPageSize) return InvalidArgument("page_size", "must be <= 10000");
-    if (grpc::Status s = LoadJob(manager_->store(), request->job_id(), response->mutable_job());
+    if (grpc::Status s =
+            LoadJob(manager_->store(), request->job_id(), caller, response->mutable_job());
         !s.ok()) {
       return s;
     }

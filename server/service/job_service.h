@@ -8,6 +8,12 @@
 // sleeps until the job manager reports a new result or state change; it sends
 // the job's status first and last, and ends when the job has ended.
 //
+// Every method authenticates the caller first (authenticator.h). A job
+// belongs to the principal that submitted it: GetJob, WatchJob, CancelJob and
+// GetJobResults answer NOT_FOUND for another principal's job (as for a job
+// that does not exist), ListJobs lists only the caller's jobs; admins see and
+// cancel all. request_id is an idempotency key per principal.
+//
 // Thread safety: gRPC calls the methods concurrently; the class holds only
 // pointers to thread-safe objects.
 #pragma once

@@ -26,6 +26,9 @@ namespace swingplate::service {
 struct StoredJob {
   v1::Job job;
   v1::SubmitJobRequest request;
+  // The principal that submitted it (authenticator.h); "" without
+  // authentication and for jobs stored before ownership existed.
+  std::string owner;
 };
 
 struct StoredResult {
@@ -48,11 +51,13 @@ class JobStore {
  public:
   virtual ~JobStore() = default;
 
-  // Inserts `job` unless a job with the same request_id exists. Returns the
-  // stored job and whether this call created it.
+  // Inserts `job` unless a job with the same owner and request_id exists.
+  // Returns the stored job and whether this call created it.
   virtual Result<std::pair<StoredJob, bool>> CreateJob(const StoredJob& job) = 0;
   virtual Result<std::optional<StoredJob>> GetJob(std::string_view job_id) = 0;
-  virtual Result<std::optional<StoredJob>> FindByRequestId(std::string_view request_id) = 0;
+  // request_id is unique per owner: idempotency per principal.
+  virtual Result<std::optional<StoredJob>> FindByRequestId(std::string_view owner,
+                                                           std::string_view request_id) = 0;
   // Overwrites the job's status fields (state, progress, times, error).
   virtual Status UpdateJob(const v1::Job& job) = 0;
 
@@ -72,9 +77,11 @@ class JobStore {
                                                               uint64_t* next) = 0;
   virtual Result<std::vector<uint64_t>> StoredPointIndices(std::string_view job_id) = 0;
 
-  // Jobs in creation order, optionally of one state, paginated by an opaque token.
+  // Jobs in creation order, optionally of one state and of one owner
+  // (nullopt: every owner), paginated by an opaque token.
   virtual Result<JobPage> ListJobs(v1::JobState state, size_t page_size,
-                                   std::string_view page_token) = 0;
+                                   std::string_view page_token,
+                                   std::optional<std::string_view> owner) = 0;
   // Jobs QUEUED or RUNNING (to resume at startup, and for the concurrency limit).
   virtual Result<std::vector<StoredJob>> UnfinishedJobs() = 0;
 

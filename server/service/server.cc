@@ -5,6 +5,7 @@
 #include <thread>
 #include <vector>
 
+#include "service/authenticator.h"
 #include "service/call_log.h"
 #include "service/health_service.h"
 #include "service/job_service.h"
@@ -37,6 +38,9 @@ Result<std::shared_ptr<grpc::ServerCredentials>> Credentials(const ServerOptions
   if (options.tls_cert_file.empty() != options.tls_key_file.empty()) {
     return Status::InvalidArgument("tls", "--tls-cert and --tls-key go together");
   }
+  if (options.tls_cert_file.empty() && !options.tls_client_ca_file.empty()) {
+    return Status::InvalidArgument("tls", "--tls-client-ca needs --tls-cert and --tls-key");
+  }
   if (options.tls_cert_file.empty()) return grpc::InsecureServerCredentials();
   Result<std::string> cert = ReadFile(options.tls_cert_file, "tls_cert");
   if (!cert.ok()) return cert.status();
@@ -48,7 +52,21 @@ Result<std::shared_ptr<grpc::ServerCredentials>> Credentials(const ServerOptions
   if (Status s = CheckPem(*key, "PRIVATE KEY", options.tls_key_file, "tls_key"); !s.ok()) return s;
   grpc::SslServerCredentialsOptions ssl;
   ssl.pem_key_cert_pairs.push_back({*key, *cert});
+  if (!options.tls_client_ca_file.empty()) {
+    Result<std::string> ca = ReadFile(options.tls_client_ca_file, "tls_client_ca");
+    if (!ca.ok()) return ca.status();
+    ssl.pem_root_certs = *ca;
+    ssl.client_certificate_request = GRPC_SSL_REQUEST_AND_REQUIRE_CLIENT_CERTIFICATE_AND_VERIFY;
+  }
   return grpc::SslServerCredentials(ssl);
+}
+
+// For the "listening" log line.
+std::string AuthMode(const ServerOptions& options) {
+  std::string mode;
+  if (!options.token_file.empty()) mode = "tokens";
+  if (!options.tls_client_ca_file.empty()) mode += mode.empty() ? "certificates" : "+certificates";
+  return mode.empty() ? "off" : mode;
 }
 
 }  // namespace
@@ -60,7 +78,17 @@ Result<std::unique_ptr<SwingplateServer>> SwingplateServer::Start(const ServerOp
   Result<std::shared_ptr<grpc::ServerCredentials>> credentials = Credentials(options);
   if (!credentials.ok()) return credentials.status();
 
+  Result<std::unique_ptr<Authenticator>> auth = Authenticator::Create(
+      {options.token_file, !options.tls_client_ca_file.empty(), options.admins});
+  if (!auth.ok()) return auth.status();
+  if (Status exposed =
+          CheckExposure(options.listen, (*auth)->enabled(), options.allow_unauthenticated);
+      !exposed.ok()) {
+    return exposed;
+  }
+
   std::unique_ptr<SwingplateServer> s(new SwingplateServer());
+  s->auth_ = std::move(auth).value();
   Result<std::unique_ptr<SqliteJobStore>> store = SqliteJobStore::Open(options.db_path);
   if (!store.ok()) return store.status();
   s->store_ = std::move(store).value();
@@ -71,6 +99,7 @@ Result<std::unique_ptr<SwingplateServer>> SwingplateServer::Start(const ServerOp
   s->env_.pool = s->pool_.get();
   s->env_.control = s->control_.get();
   s->env_.limits = options.limits;
+  s->env_.auth = s->auth_.get();
   s->env_.stream_queue_messages = options.stream_queue_messages;
   s->env_.park_after = options.park_after;
   s->env_.max_stream_restarts = options.max_stream_restarts;
@@ -135,7 +164,8 @@ Result<std::unique_ptr<SwingplateServer>> SwingplateServer::Start(const ServerOp
        {"port", std::to_string(s->port_)},
        {"threads", std::to_string(s->pool_->size())},
        {"db", options.db_path},
-       {"tls", options.tls_cert_file.empty() ? "off" : "on"}});
+       {"tls", options.tls_cert_file.empty() ? "off" : "on"},
+       {"auth", AuthMode(options)}});
   return s;
 }
 

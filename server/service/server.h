@@ -1,7 +1,8 @@
 // SwingplateServer: the whole gRPC server wired together: worker pool, job
 // store (SQLite file) and job manager, SimulationService and JobService,
 // grpc.health.v1 (service/health_service.h: "" and one name per service),
-// server reflection v1 and v1alpha (service/reflection_service.h), optional TLS. The binary's
+// server reflection v1 and v1alpha (service/reflection_service.h), optional TLS,
+// authentication (service/authenticator.h). The binary's
 // main() only parses flags into ServerOptions; tests start the same object
 // in-process on port 0.
 //
@@ -23,6 +24,7 @@
 #include <chrono>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "service/job_manager.h"
 #include "service/service_environment.h"
@@ -39,6 +41,14 @@ struct ServerOptions {
   ServiceLimits limits;
   std::string tls_cert_file;  // PEM; both or neither
   std::string tls_key_file;
+  // Authentication (authenticator.h, docs/security.md): bearer tokens from a
+  // token file, and/or client certificates verified against this CA bundle
+  // (needs TLS). With neither, only loopback addresses unless
+  // allow_unauthenticated.
+  std::string token_file;
+  std::string tls_client_ca_file;   // PEM
+  std::vector<std::string> admins;  // principals that see and cancel every job
+  bool allow_unauthenticated = false;
   size_t stream_queue_messages = 8;
   std::chrono::milliseconds park_after{100};
   uint32_t max_stream_restarts = 2;  // see ServiceEnvironment
@@ -49,6 +59,7 @@ struct ServerOptions {
   std::chrono::milliseconds max_connection_age{0};
 };
 
+class Authenticator;
 class SimulationServiceImpl;
 class StreamSlots;
 class JobServiceImpl;
@@ -80,6 +91,7 @@ class SwingplateServer {
  private:
   SwingplateServer() = default;
 
+  std::unique_ptr<Authenticator> auth_;
   std::unique_ptr<SqliteJobStore> store_;
   std::unique_ptr<WorkerPool> pool_;
   std::unique_ptr<WorkerPool> control_;

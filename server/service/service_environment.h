@@ -18,6 +18,7 @@
 
 namespace swingplate::service {
 
+class Authenticator;
 class HealthService;
 class StreamSlots;
 
@@ -27,6 +28,9 @@ struct ServiceEnvironment {
   // more than the server running (the job service on its store) sets its
   // name, e.g. health->SetServing(kJobServiceName, false) (server.h).
   HealthService* health = nullptr;
+  // Who is calling (authenticator.h; thread-safe, never null while serving):
+  // every handler asks it first.
+  const Authenticator* auth = nullptr;
   WorkerPool* control = nullptr;
   WorkerPool* writer = nullptr;
   ServiceLimits limits;

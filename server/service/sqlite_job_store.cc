@@ -10,15 +10,24 @@
 namespace swingplate::service {
 namespace {
 
-constexpr const char* kSchema = R"sql(
-CREATE TABLE IF NOT EXISTS jobs (
+// The jobs table (under `name`: the owner migration builds it beside the
+// old one). owner: the principal that submitted the job (authenticator.h),
+// "" for jobs stored before ownership existed or without authentication;
+// request_id is unique per owner (idempotency per principal).
+std::string JobsTable(const char* name) {
+  return std::string("CREATE TABLE IF NOT EXISTS ") + name + R"sql( (
   seq        INTEGER PRIMARY KEY AUTOINCREMENT,
   job_id     TEXT NOT NULL UNIQUE,
-  request_id TEXT NOT NULL UNIQUE,
+  owner      TEXT NOT NULL DEFAULT '',
+  request_id TEXT NOT NULL,
   state      INTEGER NOT NULL,
   job        BLOB NOT NULL,      -- swingplate.v1.Job
-  request    BLOB NOT NULL       -- swingplate.v1.SubmitJobRequest
-);
+  request    BLOB NOT NULL,      -- swingplate.v1.SubmitJobRequest
+  UNIQUE (owner, request_id)
+);)sql";
+}
+
+constexpr const char* kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS results (
   job_id      TEXT NOT NULL,
   point_index INTEGER NOT NULL,
@@ -68,6 +77,10 @@ class Statement {
     return rc_ == SQLITE_ROW;
   }
   int64_t Int(int col) const { return sqlite3_column_int64(stmt_, col); }
+  std::string Text(int col) const {
+    const unsigned char* p = sqlite3_column_text(stmt_, col);
+    return p == nullptr ? std::string() : reinterpret_cast<const char*>(p);
+  }
   sqlite3_stmt* raw() const { return stmt_; }
   std::string Blob(int col) const {
     const void* p = sqlite3_column_blob(stmt_, col);
@@ -116,8 +129,10 @@ Status Corrupt(std::string_view what) {
   return Status::Internal("job database: cannot parse a stored " + std::string(what));
 }
 
+// The row's job, request and owner (the column after the request).
 Result<StoredJob> ParseJob(const Statement& row, int job_col, int request_col) {
   StoredJob out;
+  out.owner = row.Text(request_col + 1);
   if (!out.job.ParseFromString(row.Blob(job_col))) return Corrupt("job");
   if (!out.request.ParseFromString(row.Blob(request_col))) return Corrupt("job request");
   return out;
@@ -149,6 +164,34 @@ Status Damaged(const std::string& path, const std::string& problem) {
       " .recover | sqlite3 NEW.sqlite`.");
 }
 
+bool HasColumn(sqlite3* db, const char* table, std::string_view column) {
+  Statement q(db, (std::string("PRAGMA table_info(") + table + ")").c_str());
+  while (q.Step()) {
+    const unsigned char* name = sqlite3_column_text(q.raw(), 1);
+    if (name != nullptr && column == reinterpret_cast<const char*>(name)) return true;
+  }
+  return false;
+}
+
+// Files written before jobs had owners: their jobs table lacks the owner
+// column and has request_id unique on its own. SQLite cannot change a
+// constraint in place, so the table is rebuilt (in one transaction, seq and
+// every row kept, owner ""): such jobs are visible to admins and in
+// unauthenticated mode, as before.
+Status MigrateOwnerColumn(sqlite3* db) {
+  if (HasColumn(db, "jobs", "owner")) return Status::Ok();
+  Transaction tx(db);
+  if (!tx.status().ok()) return tx.status();
+  for (const std::string& sql :
+       {JobsTable("jobs_owned"),
+        std::string("INSERT INTO jobs_owned (seq, job_id, owner, request_id, state, job, request) "
+                    "SELECT seq, job_id, '', request_id, state, job, request FROM jobs"),
+        std::string("DROP TABLE jobs"), std::string("ALTER TABLE jobs_owned RENAME TO jobs")}) {
+    if (Status s = Exec(db, sql.c_str()); !s.ok()) return s;
+  }
+  return tx.Commit();
+}
+
 }  // namespace
 
 Result<std::unique_ptr<SqliteJobStore>> SqliteJobStore::Open(const std::string& path) {
@@ -173,9 +216,22 @@ Result<std::unique_ptr<SqliteJobStore>> SqliteJobStore::Open(const std::string& 
   std::unique_ptr<SqliteJobStore> store(new SqliteJobStore(db, std::move(lock).value()));
   sqlite3_busy_timeout(db, 5000);
   if (const std::string check = QuickCheck(db); check != "ok") return Damaged(path, check);
-  for (const char* sql : {"PRAGMA journal_mode=WAL", "PRAGMA synchronous=NORMAL", kSchema}) {
+  bool old_jobs_table = false;
+  {
+    Statement q(db, "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'jobs'");
+    old_jobs_table = q.Step();
+  }
+  const std::string jobs_table = JobsTable("jobs");
+  for (const char* sql :
+       {"PRAGMA journal_mode=WAL", "PRAGMA synchronous=NORMAL", jobs_table.c_str(), kSchema}) {
     if (Status s = Exec(db, sql); !s.ok()) {
       return Status::FailedPrecondition("job database " + path + ": " + s.message());
+    }
+  }
+  if (old_jobs_table) {
+    if (Status s = MigrateOwnerColumn(db); !s.ok()) {
+      return Status::FailedPrecondition("job database " + path +
+                                        ": adding the owner column: " + s.message());
     }
   }
   return store;
@@ -188,8 +244,8 @@ Result<std::pair<StoredJob, bool>> SqliteJobStore::CreateJob(const StoredJob& jo
   Transaction tx(db_);
   if (!tx.status().ok()) return tx.status();
   {
-    Statement find(db_, "SELECT job, request FROM jobs WHERE request_id = ?");
-    find.Bind(1, job.job.request_id());
+    Statement find(db_, "SELECT job, request, owner FROM jobs WHERE owner = ? AND request_id = ?");
+    find.Bind(1, job.owner).Bind(2, job.job.request_id());
     if (find.Step()) {
       Result<StoredJob> existing = ParseJob(find, 0, 1);
       if (!existing.ok()) return existing.status();
@@ -197,25 +253,28 @@ Result<std::pair<StoredJob, bool>> SqliteJobStore::CreateJob(const StoredJob& jo
     }
     if (!find.ok()) return find.error();
   }
-  Statement insert(
-      db_, "INSERT INTO jobs (job_id, request_id, state, job, request) VALUES (?, ?, ?, ?, ?)");
+  Statement insert(db_,
+                   "INSERT INTO jobs (job_id, request_id, state, job, request, owner) VALUES (?, "
+                   "?, ?, ?, ?, ?)");
   insert.Bind(1, job.job.job_id())
       .Bind(2, job.job.request_id())
       .Bind(3, static_cast<int64_t>(job.job.state()))
       .BindBlob(4, job.job.SerializeAsString())
-      .BindBlob(5, job.request.SerializeAsString());
+      .BindBlob(5, job.request.SerializeAsString())
+      .Bind(6, job.owner);
   insert.Step();
   if (!insert.ok()) return insert.error();
   if (Status s = tx.Commit(); !s.ok()) return s;
   return std::make_pair(job, true);
 }
 
-Result<std::optional<StoredJob>> SqliteJobStore::GetJobWhere(const char* column,
-                                                             std::string_view value) {
+Result<std::optional<StoredJob>> SqliteJobStore::GetJobWhere(
+    const char* condition, std::initializer_list<std::string_view> values) {
   MutexLock lock(&mu_);
-  const std::string sql = std::string("SELECT job, request FROM jobs WHERE ") + column + " = ?";
+  const std::string sql = std::string("SELECT job, request, owner FROM jobs WHERE ") + condition;
   Statement q(db_, sql.c_str());
-  q.Bind(1, value);
+  int i = 0;
+  for (std::string_view value : values) q.Bind(++i, value);
   if (q.Step()) {
     Result<StoredJob> job = ParseJob(q, 0, 1);
     if (!job.ok()) return job.status();
@@ -226,11 +285,12 @@ Result<std::optional<StoredJob>> SqliteJobStore::GetJobWhere(const char* column,
 }
 
 Result<std::optional<StoredJob>> SqliteJobStore::GetJob(std::string_view job_id) {
-  return GetJobWhere("job_id", job_id);
+  return GetJobWhere("job_id = ?", {job_id});
 }
 
-Result<std::optional<StoredJob>> SqliteJobStore::FindByRequestId(std::string_view request_id) {
-  return GetJobWhere("request_id", request_id);
+Result<std::optional<StoredJob>> SqliteJobStore::FindByRequestId(std::string_view owner,
+                                                                 std::string_view request_id) {
+  return GetJobWhere("owner = ? AND request_id = ?", {owner, request_id});
 }
 
 Status SqliteJobStore::UpdateJob(const v1::Job& job) {
@@ -339,7 +399,8 @@ Result<std::vector<uint64_t>> SqliteJobStore::StoredPointIndices(std::string_vie
 }
 
 Result<JobPage> SqliteJobStore::ListJobs(v1::JobState state, size_t page_size,
-                                         std::string_view page_token) {
+                                         std::string_view page_token,
+                                         std::optional<std::string_view> owner) {
   int64_t after = 0;
   if (!page_token.empty()) {
     auto [ptr, ec] =
@@ -350,12 +411,14 @@ Result<JobPage> SqliteJobStore::ListJobs(v1::JobState state, size_t page_size,
   }
   MutexLock lock(&mu_);
   Statement q(db_,
-              "SELECT seq, job, request FROM jobs WHERE seq > ? AND (? = 0 OR state = ?) "
-              "ORDER BY seq LIMIT ?");
+              "SELECT seq, job, request, owner FROM jobs WHERE seq > ? AND (? = 0 OR state = ?) "
+              "AND (? = 0 OR owner = ?) ORDER BY seq LIMIT ?");
   q.Bind(1, after)
       .Bind(2, static_cast<int64_t>(state))
       .Bind(3, static_cast<int64_t>(state))
-      .Bind(4, static_cast<int64_t>(page_size) + 1);
+      .Bind(4, int64_t{owner.has_value()})
+      .Bind(5, owner.value_or(""))
+      .Bind(6, static_cast<int64_t>(page_size) + 1);
   JobPage page;
   int64_t last = after;
   while (q.Step()) {
@@ -374,7 +437,7 @@ Result<JobPage> SqliteJobStore::ListJobs(v1::JobState state, size_t page_size,
 
 Result<std::vector<StoredJob>> SqliteJobStore::UnfinishedJobs() {
   MutexLock lock(&mu_);
-  Statement q(db_, "SELECT job, request FROM jobs WHERE state IN (?, ?) ORDER BY seq");
+  Statement q(db_, "SELECT job, request, owner FROM jobs WHERE state IN (?, ?) ORDER BY seq");
   q.Bind(1, static_cast<int64_t>(v1::JOB_STATE_QUEUED))
       .Bind(2, static_cast<int64_t>(v1::JOB_STATE_RUNNING));
   std::vector<StoredJob> out;

@@ -23,7 +23,8 @@ foreach(test
     health_reflection_test
     call_guard_test
     evaluate_cost_test
-    bounded_errors_test)
+    bounded_errors_test
+    auth_test)
   add_executable(service_${test} ${test}.cc)
   target_link_libraries(service_${test} PRIVATE swingplate_service_test_support GTest::gtest_main)
   target_compile_options(service_${test} PRIVATE ${SWINGPLATE_WARNINGS})
@@ -38,3 +39,5 @@ foreach(test worker_pool_test task_window_test stream_outlet_test)
   target_compile_options(service_${test} PRIVATE ${SWINGPLATE_WARNINGS})
   gtest_discover_tests(service_${test} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS service TIMEOUT 120)
 endforeach()
+# Writes a job database in the schema before owners existed.
+target_link_libraries(service_auth_test PRIVATE SQLite::SQLite3)

@@ -61,8 +61,11 @@ int main(int argc, char** argv) {
 
   CLI::App app{"swingplate-server: the swinging-plate simulation server (gRPC, swingplate.v1)"};
   app.add_option("--listen", options.listen,
-                 "host:port to listen on; port 0 picks a free port (printed as LISTENING <port>)")
-      ->capture_default_str();
+                 "host:port to listen on; port 0 picks a free port (printed as LISTENING <port>); "
+                 "the last one given counts. Beyond loopback only with --token-file, "
+                 "--tls-client-ca or --allow-unauthenticated")
+      ->capture_default_str()
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   app.add_option("--threads", options.threads,
                  "worker threads for solves (0 = the CPUs this process may use, container CPU "
                  "limit included)")
@@ -89,6 +92,20 @@ int main(int argc, char** argv) {
                  "PEM certificate chain (enables TLS, with --tls-key)")
       ->check(CLI::ExistingFile);
   app.add_option("--tls-key", options.tls_key_file, "PEM private key")->check(CLI::ExistingFile);
+  app.add_option("--tls-client-ca", options.tls_client_ca_file,
+                 "PEM CA bundle: clients must present a certificate it verifies; the "
+                 "certificate's identity (first SAN, else subject CN) is the principal")
+      ->check(CLI::ExistingFile);
+  app.add_option("--token-file", options.token_file,
+                 "bearer tokens: one 'TOKEN PRINCIPAL [admin]' per line (docs/security.md); "
+                 "calls must send 'authorization: Bearer TOKEN'")
+      ->check(CLI::ExistingFile);
+  app.add_option("--admin", options.admins,
+                 "principal that sees and cancels every job (repeatable; also the token file's "
+                 "'admin')");
+  app.add_flag("--allow-unauthenticated", options.allow_unauthenticated,
+               "listen on a non-loopback address without --token-file or --tls-client-ca "
+               "(every client may then read and cancel every job)");
   auto& limits = options.limits;
   app.add_option("--max-samples-per-call", limits.max_samples_per_call,
                  "samples one call may stream, and steps one scenario may compute")

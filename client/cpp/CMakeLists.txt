@@ -8,7 +8,7 @@
 # How any client of the API connects and reads errors (the --target/TLS channel
 # factory and the google.rpc details decoder), without CLI11 or the commands:
 # shared with client/dashboard.
-add_library(swingplate_connection STATIC channel_factory.cc rpc_error.cc)
+add_library(swingplate_connection STATIC bearer_token.cc channel_factory.cc rpc_error.cc)
 target_include_directories(swingplate_connection PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swingplate_connection PUBLIC swingplate_proto swingplate_text gRPC::grpc++)
 target_compile_options(swingplate_connection PRIVATE ${SWINGPLATE_WARNINGS})

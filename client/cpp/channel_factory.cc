@@ -1,5 +1,7 @@
 #include "channel_factory.h"
 
+#include <grpcpp/support/client_interceptor.h>
+
 #include <algorithm>
 #include <chrono>
 #include <fstream>
@@ -35,6 +37,36 @@ constexpr const char* kUnaryMethods[][2] = {
     {"swingplate.v1.JobService", "ListJobs"},
     {"swingplate.v1.JobService", "GetJobResults"},
     {"grpc.health.v1.Health", "Check"},
+};
+
+// Adds `authorization: Bearer TOKEN` to the initial metadata of every call
+// (see bearer_token.h for why metadata and not call credentials).
+class BearerInterceptor final : public grpc::experimental::Interceptor {
+ public:
+  explicit BearerInterceptor(std::string header) : header_(std::move(header)) {}
+  void Intercept(grpc::experimental::InterceptorBatchMethods* methods) override {
+    if (methods->QueryInterceptionHookPoint(
+            grpc::experimental::InterceptionHookPoints::PRE_SEND_INITIAL_METADATA)) {
+      methods->GetSendInitialMetadata()->emplace("authorization", header_);
+    }
+    methods->Proceed();
+  }
+
+ private:
+  const std::string header_;
+};
+
+class BearerInterceptorFactory final
+    : public grpc::experimental::ClientInterceptorFactoryInterface {
+ public:
+  explicit BearerInterceptorFactory(const std::string& token) : header_("Bearer " + token) {}
+  grpc::experimental::Interceptor* CreateClientInterceptor(
+      grpc::experimental::ClientRpcInfo* /*info*/) override {
+    return new BearerInterceptor(header_);
+  }
+
+ private:
+  const std::string header_;
 };
 
 }  // namespace
@@ -96,7 +128,11 @@ CliResult<std::shared_ptr<grpc::Channel>> CreateChannel(const ConnectionOptions&
   } else {
     credentials = grpc::InsecureChannelCredentials();
   }
-  return grpc::CreateCustomChannel(options.target, credentials, args);
+  if (options.token.empty()) return grpc::CreateCustomChannel(options.target, credentials, args);
+  std::vector<std::unique_ptr<grpc::experimental::ClientInterceptorFactoryInterface>> interceptors;
+  interceptors.push_back(std::make_unique<BearerInterceptorFactory>(options.token));
+  return grpc::experimental::CreateCustomChannelWithInterceptors(options.target, credentials, args,
+                                                                 std::move(interceptors));
 }
 
 bool WaitForServer(grpc::Channel& channel, double seconds) {

@@ -6,6 +6,7 @@
 // - a retry policy (service config) that retries UNAVAILABLE on the unary
 //   methods (all of them are safe to repeat: SubmitJob is idempotent on request_id);
 // - TLS with an optional CA bundle, client certificate and name override;
+// - a bearer token (bearer_token.h) sent with every call;
 // - per-call deadlines.
 //
 // Thread safety: pure functions; the returned channel is thread-safe.
@@ -32,6 +33,7 @@ struct ConnectionOptions {
   std::string cert_file;        // PEM client certificate (mutual TLS)
   std::string key_file;         // PEM client key
   std::string tls_server_name;  // expected server name if it differs from the target
+  std::string token;            // bearer token for every call; "" = none (bearer_token.h)
 };
 
 inline constexpr double kDefaultUnaryDeadlineS = 60.0;

@@ -8,6 +8,7 @@
 #include <string>
 #include <tuple>
 
+#include "bearer_token.h"
 #include "channel_factory.h"
 #include "info_command.h"
 #include "jobs_command.h"
@@ -25,7 +26,8 @@ Exit codes: 0 ok; 1 failure (health: not serving; job failed or cancelled); 2 in
 3 unreadable or invalid input file; 4 server unreachable; 5 deadline exceeded;
 6 request rejected (invalid argument, unknown job, ...); 7 server limit exceeded; 8 other server error.)";
 
-void AddConnectionFlags(CLI::App& app, cli::ConnectionOptions& c) {
+void AddConnectionFlags(CLI::App& app, cli::ConnectionOptions& c, std::string& token_flag,
+                        std::string& token_file) {
   app.add_option(
          "--target,-t", c.target,
          "server address: host:port, ipv4:IP:PORT,IP:PORT,... (several servers), dns:///name:port")
@@ -49,6 +51,11 @@ void AddConnectionFlags(CLI::App& app, cli::ConnectionOptions& c) {
   app.add_option("--key", c.key_file, "PEM client private key for mutual TLS (with --cert)");
   app.add_option("--tls-server-name", c.tls_server_name,
                  "the name in the server's certificate, if not the target's host");
+  app.add_option("--token", token_flag,
+                 "bearer token sent with every call (prefer --token-file or $SWINGPLATE_TOKEN: "
+                 "a flag is visible in the process list)");
+  app.add_option("--token-file", token_file,
+                 "file whose first line is the bearer token (else $SWINGPLATE_TOKEN)");
 }
 
 void AddScenarioFlags(CLI::App& app, cli::ScenarioFlags& s, bool file_positional) {
@@ -115,7 +122,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough();
   cli::ConnectionOptions connection;
-  AddConnectionFlags(app, connection);
+  std::string token_flag, token_file;
+  AddConnectionFlags(app, connection, token_flag, token_file);
   // Set by the chosen subcommand's callback, run after parsing.
   std::function<cli::CliStatus()> action;
 
@@ -292,5 +300,8 @@ int main(int argc, char** argv) {
     std::cerr << "swingplate: " << e.what() << "\nRun with --help for usage.\n";
     return static_cast<int>(cli::ExitCode::kUsage);
   }
+  cli::CliResult<std::string> token = cli::ResolveToken(token_flag, token_file);
+  if (!token.ok()) return Report(token.error());
+  connection.token = *token;
   return Report(action ? action() : cli::Success());
 }

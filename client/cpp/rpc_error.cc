@@ -69,6 +69,10 @@ CliError RpcError(const grpc::Status& status, std::string_view what, std::string
     case grpc::StatusCode::RESOURCE_EXHAUSTED:
       text << what << ": over a server limit: " << status.error_message();
       break;
+    case grpc::StatusCode::UNAUTHENTICATED:
+      text << what << ": the server did not accept the credentials: " << status.error_message()
+           << "\n  give a bearer token: --token-file, $SWINGPLATE_TOKEN or --token";
+      break;
     default:
       text << what << " failed (" << static_cast<int>(status.error_code())
            << "): " << status.error_message();

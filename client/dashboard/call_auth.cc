@@ -1,17 +1,8 @@
 #include "call_auth.h"
 
-namespace swingplate::dashboard {
+#include "bearer_token.h"
 
-std::optional<std::string> TokenProblem(std::string_view token) {
-  if (token.empty()) return "must not be empty";
-  if (token.size() > kMaxTokenBytes) {
-    return "longer than " + std::to_string(kMaxTokenBytes) + " bytes";
-  }
-  for (char c : token) {
-    if (c <= 0x20 || c >= 0x7f) return "only printable ASCII without spaces is allowed";
-  }
-  return std::nullopt;
-}
+namespace swingplate::dashboard {
 
 std::unique_ptr<grpc::ClientContext> MakeCallContext(std::string_view browser_authorization,
                                                      const std::string& gateway_token,
@@ -24,7 +15,7 @@ std::unique_ptr<grpc::ClientContext> MakeCallContext(std::string_view browser_au
       return nullptr;
     }
     token = std::string(browser_authorization.substr(kScheme.size()));
-    if (auto why = TokenProblem(token)) {
+    if (auto why = cli::TokenProblem(token)) {
       *problem = "the token " + *why;
       return nullptr;
     }

@@ -1,7 +1,8 @@
 // Which bearer token a gateway call carries to the server: the one the page
 // sends (the browser keeps it in its session storage only, and sends it as
 // the HTTP `Authorization: Bearer ...` header), else the token configured
-// for the gateway (--token, --token-file or $SWINGPLATE_TOKEN), else none.
+// for the gateway (--token, --token-file or $SWINGPLATE_TOKEN, resolved as
+// the CLI does: client/cpp/bearer_token.h), else none.
 // It is forwarded as gRPC `authorization: Bearer ...` metadata.
 //
 // Thread safety: pure functions.
@@ -15,12 +16,6 @@
 #include <string_view>
 
 namespace swingplate::dashboard {
-
-inline constexpr size_t kMaxTokenBytes = 4096;
-
-// Checks a token (printable ASCII, no spaces, at most kMaxTokenBytes): the
-// rule it breaks, or nullopt when it is fine.
-std::optional<std::string> TokenProblem(std::string_view token);
 
 // The ClientContext for one call: `browser_authorization` is the request's
 // Authorization header ("" if none; must be "Bearer <token>");

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "bearer_token.h"
 #include "call_auth.h"
 #include "channel_factory.h"
 #include "gateway.h"
@@ -21,29 +22,6 @@ namespace {
 
 using swingplate::dashboard::Gateway;
 using swingplate::dashboard::GatewayOptions;
-
-// The configured token: --token, else --token-file, else $SWINGPLATE_TOKEN.
-bool ResolveToken(const std::string& flag, const std::string& file, std::string* token) {
-  if (!flag.empty()) {
-    *token = flag;
-  } else if (!file.empty()) {
-    std::ifstream in(file);
-    if (!in) {
-      std::cerr << "--token-file: cannot read '" << file << "'\n";
-      return false;
-    }
-    std::getline(in, *token);
-  } else if (const char* env = std::getenv("SWINGPLATE_TOKEN")) {
-    *token = env;
-  }
-  while (!token->empty() && (token->back() == '\r' || token->back() == ' ')) token->pop_back();
-  if (token->empty()) return true;
-  if (auto why = swingplate::dashboard::TokenProblem(*token)) {
-    std::cerr << "the gateway's token: " << *why << "\n";
-    return false;
-  }
-  return true;
-}
 
 }  // namespace
 
@@ -105,7 +83,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
-  if (!ResolveToken(token_flag, token_file, &options.gateway_token)) return 2;
+  auto token = swingplate::cli::ResolveToken(token_flag, token_file);
+  if (!token.ok()) {
+    std::cerr << "the gateway's token: " << token.error().message << "\n";
+    return 2;
+  }
+  options.gateway_token = *token;
   const size_t colon = listen.rfind(':');
   int port = -1;
   if (colon != std::string::npos) port = std::atoi(listen.c_str() + colon + 1);

@@ -15,7 +15,7 @@ set(env
 if(TARGET swingplate-reproduce)
   list(APPEND env SWINGPLATE_REPRODUCE=$<TARGET_FILE:swingplate-reproduce>)
 endif()
-foreach(suite run_and_sweep jobs errors reproduce tls)
+foreach(suite run_and_sweep jobs errors reproduce tls auth)
   add_test(NAME client.${suite}
            COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_${suite}.py)
   set_tests_properties(client.${suite} PROPERTIES ENVIRONMENT "${env}" TIMEOUT 180)

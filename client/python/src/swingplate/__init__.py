@@ -11,7 +11,7 @@ See Client for every call; swingplate.v1 holds the generated messages.
 from swingplate.client import DEFAULT_TARGET, Client, Evaluation
 from swingplate.errors import (CancelledError, DeadlineExceededError, FieldViolation, InvalidArgumentError,
                                NotFoundError, ProtocolError, QuotaViolation, ResourceExhaustedError,
-                               SwingplateError, UnavailableError)
+                               SwingplateError, UnauthenticatedError, UnavailableError)
 from swingplate.history import Batch, SimulationResult
 from swingplate.jobs import JobUpdate
 from swingplate.local_server import LocalServer
@@ -25,6 +25,7 @@ __version__ = "0.1.0"
 __all__ = [
     "Client", "Evaluation", "DEFAULT_TARGET", "SwingplateError", "InvalidArgumentError",
     "ResourceExhaustedError", "UnavailableError", "DeadlineExceededError", "NotFoundError", "CancelledError",
+    "UnauthenticatedError",
     "ProtocolError", "FieldViolation", "QuotaViolation", "Batch", "SimulationResult", "SimulationStream",
     "JobUpdate", "LocalServer", "ALIASES", "set_field", "summary_value", "to_dict", "to_scenario", "Point",
     "SweepResult", "linear", "log", "scenario_pb2", "service_pb2",

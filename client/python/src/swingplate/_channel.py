@@ -2,14 +2,19 @@
 "ipv4:127.0.0.1:P1,127.0.0.1:P2", "dns:///name:port") with client-side
 round-robin over every address the target resolves to, a retry policy for
 UNAVAILABLE on the unary methods (all safe to repeat: SubmitJob is
-idempotent on request_id), optional TLS, and no client-side message size
-limit (the server enforces its own).
+idempotent on request_id), optional TLS, no client-side message size
+limit (the server enforces its own), and an optional bearer token sent with
+every call as `authorization: Bearer TOKEN` metadata (docs/security.md):
+plain metadata through an interceptor, not gRPC call credentials, which
+gRPC refuses on insecure channels (a loopback server may be plaintext).
 
 Thread safety: a grpc.Channel is thread-safe.
 """
 from __future__ import annotations
 
+import collections
 import json
+import os
 from typing import Optional, Sequence, Tuple
 
 import grpc
@@ -43,6 +48,72 @@ def service_config(load_balancing: str = "round_robin", max_attempts: int = 4) -
             },
         }]
     return json.dumps(config)
+
+
+TOKEN_ENVIRONMENT = "SWINGPLATE_TOKEN"
+MAX_TOKEN_BYTES = 4096
+
+
+def resolve_token(token: Optional[str] = None, token_file: Optional[str] = None) -> Optional[str]:
+    """The bearer token to send: `token`, else the first line of
+    `token_file`, else $SWINGPLATE_TOKEN, else None (as the CLI's --token,
+    --token-file). Raises ValueError for a token that cannot be sent; the
+    message never contains the token."""
+    source = "token"
+    if token:
+        value = token
+    elif token_file:
+        source = f"token_file {token_file}"
+        with open(token_file, encoding="utf-8") as f:
+            value = f.readline()
+        if not value.rstrip(" \r\n"):
+            raise ValueError(f"{source}: the first line holds no token")
+    else:
+        source = f"${TOKEN_ENVIRONMENT}"
+        value = os.environ.get(TOKEN_ENVIRONMENT, "")
+    value = value.rstrip(" \r\n")
+    if not value:
+        return None
+    if len(value) > MAX_TOKEN_BYTES or any(not ("\x21" <= c <= "\x7e") for c in value):
+        raise ValueError(f"the token of {source}: only 1 to {MAX_TOKEN_BYTES} printable ASCII "
+                         "characters without spaces are allowed")
+    return value
+
+
+class _CallDetails(collections.namedtuple(
+        "_CallDetails", ("method", "timeout", "metadata", "credentials", "wait_for_ready", "compression")),
+        grpc.ClientCallDetails):
+    pass
+
+
+class _BearerInterceptor(grpc.UnaryUnaryClientInterceptor, grpc.UnaryStreamClientInterceptor,
+                         grpc.StreamUnaryClientInterceptor, grpc.StreamStreamClientInterceptor):
+    """Adds `authorization: Bearer TOKEN` to every call's metadata."""
+
+    def __init__(self, token: str):
+        self._header = ("authorization", "Bearer " + token)
+
+    def _details(self, details):
+        metadata = list(details.metadata or ()) + [self._header]
+        return _CallDetails(details.method, details.timeout, metadata, details.credentials,
+                            getattr(details, "wait_for_ready", None), getattr(details, "compression", None))
+
+    def intercept_unary_unary(self, continuation, details, request):
+        return continuation(self._details(details), request)
+
+    def intercept_unary_stream(self, continuation, details, request):
+        return continuation(self._details(details), request)
+
+    def intercept_stream_unary(self, continuation, details, requests):
+        return continuation(self._details(details), requests)
+
+    def intercept_stream_stream(self, continuation, details, requests):
+        return continuation(self._details(details), requests)
+
+
+def with_token(channel: grpc.Channel, token: Optional[str]) -> grpc.Channel:
+    """`channel` sending `token` with every call (unchanged for None)."""
+    return grpc.intercept_channel(channel, _BearerInterceptor(token)) if token else channel
 
 
 def make_channel(

@@ -22,7 +22,7 @@ from typing import Any, Dict, Iterable, List, Mapping, NamedTuple, Optional, Seq
 
 import grpc
 
-from swingplate._channel import make_channel
+from swingplate._channel import make_channel, resolve_token, with_token
 from swingplate.errors import from_rpc_error
 from swingplate.history import SimulationResult, join
 from swingplate.jobs import Jobs
@@ -75,22 +75,25 @@ class Client:
     timeout: deadline of unary calls in seconds (None: no deadline);
     stream_timeout: deadline of streams (default none). TLS: tls=True and
     optionally root_certificates / private_key / certificate_chain (PEM bytes),
-    server_name (override of the expected certificate name)."""
+    server_name (override of the expected certificate name). Authentication:
+    token (a bearer token), else token_file (its first line), else
+    $SWINGPLATE_TOKEN; sent as `authorization: Bearer ...` with every call."""
 
     def __init__(self, target: str = DEFAULT_TARGET, *, timeout: Optional[float] = 60.0,
                  stream_timeout: Optional[float] = None, tls: bool = False,
                  root_certificates: Optional[bytes] = None, private_key: Optional[bytes] = None,
                  certificate_chain: Optional[bytes] = None, server_name: Optional[str] = None,
                  load_balancing: str = "round_robin", max_attempts: int = 4,
-                 channel: Optional[grpc.Channel] = None):
+                 channel: Optional[grpc.Channel] = None, token: Optional[str] = None,
+                 token_file: Optional[str] = None):
         self.target = target
         self.timeout = timeout
         self.stream_timeout = stream_timeout
         self.max_attempts = max_attempts
-        self.channel = channel or make_channel(
+        self.channel = with_token(channel or make_channel(
             target, tls=tls, root_certificates=root_certificates, private_key=private_key,
             certificate_chain=certificate_chain, server_name=server_name,
-            load_balancing=load_balancing, max_attempts=max_attempts)
+            load_balancing=load_balancing, max_attempts=max_attempts), resolve_token(token, token_file))
         self._simulation_stub = service_pb2_grpc.SimulationServiceStub(self.channel)
         self._jobs_stub = service_pb2_grpc.JobServiceStub(self.channel)
         self._health_check = self.channel.unary_unary(_HEALTH_CHECK)

@@ -71,6 +71,11 @@ class NotFoundError(SwingplateError, LookupError):
     """An unknown job id (NOT_FOUND)."""
 
 
+class UnauthenticatedError(SwingplateError, PermissionError):
+    """No bearer token, or one the server does not know (UNAUTHENTICATED):
+    pass token= / token_file= or set $SWINGPLATE_TOKEN (docs/security.md)."""
+
+
 class CancelledError(SwingplateError):
     """The call was cancelled."""
 
@@ -89,6 +94,7 @@ _BY_CODE = {
     grpc.StatusCode.DEADLINE_EXCEEDED: DeadlineExceededError,
     grpc.StatusCode.NOT_FOUND: NotFoundError,
     grpc.StatusCode.CANCELLED: CancelledError,
+    grpc.StatusCode.UNAUTHENTICATED: UnauthenticatedError,
 }
 
 

@@ -33,6 +33,11 @@ x-server: &server
     SWINGPLATE_GRACE_S: "20"
     SWINGPLATE_DRAIN_DELAY_S: "2"
     SWINGPLATE_LOG_LEVEL: info
+    # Without authentication, on purpose: the port is published on this
+    # machine's loopback only and the replicas sit on their own network. For
+    # anything else mount a token file and set SWINGPLATE_TOKEN_FILE instead
+    # (docs/security.md).
+    SWINGPLATE_ALLOW_UNAUTHENTICATED: "1"
   restart: unless-stopped
 
 services:

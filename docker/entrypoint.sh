@@ -8,8 +8,19 @@
 # exec, so the server is the container's process 1 and receives SIGTERM itself
 # (it waits for the signal with sigwait, which works for process 1 too).
 set -eu
+# Authentication (docs/security.md): SWINGPLATE_TOKEN_FILE names the token
+# file (in Kubernetes: the Secret mounted by deployment.yaml). Without it (or
+# --tls-client-ca in the arguments) the server refuses to listen beyond
+# loopback; --allow-unauthenticated is passed only when asked for explicitly
+# with SWINGPLATE_ALLOW_UNAUTHENTICATED=1.
 case "${1:-}" in
   "" | -*)
+    if [ -n "${SWINGPLATE_TOKEN_FILE:-}" ]; then
+      set -- --token-file "${SWINGPLATE_TOKEN_FILE}" "$@"
+    fi
+    if [ "${SWINGPLATE_ALLOW_UNAUTHENTICATED:-0}" = 1 ]; then
+      set -- --allow-unauthenticated "$@"
+    fi
     exec swingplate-server \
       --listen "${SWINGPLATE_LISTEN_HOST:-0.0.0.0}:${SWINGPLATE_PORT:-50051}" \
       --db "${SWINGPLATE_DB:-/var/lib/swingplate/jobs.sqlite}" \

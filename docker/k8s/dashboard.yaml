@@ -5,8 +5,10 @@
 #   kubectl port-forward svc/swingplate-dashboard 8080:8080   then open http://localhost:8080/
 # The gateway answers only Host names it knows (localhost by default, so a
 # port-forward works); behind an ingress add `--allow-host <the ingress host>`.
-# A server token (once the server has authentication) comes from the optional
-# Secret swingplate-dashboard-token (key: token); pages may send their own.
+# The gateway's bearer token for the servers (docs/security.md) comes from
+# the Secret swingplate-dashboard-token (key: token; its principal is in the
+# servers' token file). It is optional because pages may send their own
+# token instead; without either every call is refused (UNAUTHENTICATED).
 apiVersion: apps/v1
 kind: Deployment
 metadata:

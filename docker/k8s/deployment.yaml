@@ -9,6 +9,12 @@
 # Requests = limits for CPU (Guaranteed QoS: the solver's speed is
 # predictable), and the worker count follows the CPU limit, not the node's
 # core count.
+#
+# Authentication (docs/security.md): the server's token file comes from the
+# Secret swingplate-tokens (key: tokens, one "TOKEN PRINCIPAL [admin]" per
+# line), mounted read-only and passed as --token-file by the entrypoint. The
+# pods do not start without it; the server is never run unauthenticated here.
+#   kubectl create secret generic swingplate-tokens --from-file=tokens=./tokens
 apiVersion: apps/v1
 kind: Deployment
 metadata:
@@ -78,6 +84,8 @@ spec:
               value: "2"
             - name: SWINGPLATE_LOG_LEVEL
               value: info
+            - name: SWINGPLATE_TOKEN_FILE
+              value: /etc/swingplate/tokens/tokens
           resources:
             requests:
               cpu: "2"
@@ -122,6 +130,9 @@ spec:
               mountPath: /var/lib/swingplate
             - name: tmp
               mountPath: /tmp
+            - name: tokens
+              mountPath: /etc/swingplate/tokens
+              readOnly: true
       volumes:
         # One database per pod; it survives container restarts (kill -9,
         # OOM), so unfinished jobs resume. For jobs that must survive the pod
@@ -134,6 +145,15 @@ spec:
           emptyDir:
             medium: Memory
             sizeLimit: 16Mi
+        # Readable by the server's group (fsGroup) only; the server reads it
+        # at start (kubectl rollout restart after rotating tokens).
+        - name: tokens
+          secret:
+            secretName: swingplate-tokens
+            defaultMode: 0440
+            items:
+              - key: tokens
+                path: tokens
 ---
 # Voluntary disruptions (node drains) take one replica at a time; the others
 # keep serving and the clients retry the drained replica's calls on them.

@@ -12,7 +12,8 @@
 # The sweep: Dl = -0.1..+0.1 mm (100 values) x c = 5e7..6.5e8 N/m (1000),
 # D = 0.1, paper_reproduction, one semicycle each (1.7 ms of server CPU per
 # point: about 30 s on 3 replicas x 2 cores; the client needs about 0.3 ms of
-# CPU per point).
+# CPU per point). The client authenticates with the token in the Secret
+# swingplate-client-token (key: token; docs/security.md).
 apiVersion: v1
 kind: PersistentVolumeClaim
 metadata:
@@ -66,6 +67,12 @@ spec:
                   fieldPath: metadata.namespace
             - name: SWINGPLATE_TARGET
               value: dns:///swingplate.$(POD_NAMESPACE).svc.cluster.local:50051
+            # The client's bearer token (docs/security.md).
+            - name: SWINGPLATE_TOKEN
+              valueFrom:
+                secretKeyRef:
+                  name: swingplate-client-token
+                  key: token
           resources: &client-resources
             requests:
               cpu: "1"

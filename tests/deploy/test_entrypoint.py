@@ -1,8 +1,10 @@
 """The image's runtime contract, run for real without a container engine:
 the Dockerfile's ENTRYPOINT/CMD with its ENV (the binaries and scripts put on
 PATH where the image puts them), its HEALTHCHECK command through /bin/sh, the
-SIGTERM drain (NOT_SERVING first, then exit 0), and the compose file's
-Figure 4 client script against that server (the paper's values).
+SIGTERM drain (NOT_SERVING first, then exit 0), the compose file's
+Figure 4 client script against that server (the paper's values), and
+authentication: the default 0.0.0.0 refused without a token file, the token
+file of SWINGPLATE_TOKEN_FILE enforced.
 """
 import csv
 import io
@@ -138,3 +140,29 @@ def test_sigterm_drains_not_serving_first_then_exits_cleanly(container, image_en
     assert container.wait(timeout=60) == 0, container.log.read_text()
     log = container.log.read_text()
     assert "msg=draining" in log and "msg=stopped" in log
+
+
+def test_entrypoint_refuses_every_interface_without_authentication(image_env, runtime_stage):
+    command = runtime_stage.one("ENTRYPOINT").exec_form() + runtime_stage.one("CMD").exec_form()
+    env = {k: v for k, v in image_env.items() if k != "SWINGPLATE_LISTEN_HOST"}  # the image's 0.0.0.0
+    done = subprocess.run(command, env=env, capture_output=True, text=True, timeout=60)
+    assert done.returncode == 1, done.stderr
+    assert "--allow-unauthenticated" in done.stderr and "--token-file" in done.stderr
+
+
+def test_entrypoint_passes_the_token_file(image_env, runtime_stage, tmp_path):
+    token = "entrypoint-token-0123456789"
+    (tmp_path / "tokens").write_text(f"{token} tester\n")
+    env = {**image_env, "SWINGPLATE_PORT": str(free_port()), "SWINGPLATE_DB": str(tmp_path / "jobs.sqlite"),
+           "SWINGPLATE_TOKEN_FILE": str(tmp_path / "tokens")}
+    command = runtime_stage.one("ENTRYPOINT").exec_form() + runtime_stage.one("CMD").exec_form()
+    process = subprocess.Popen(command, env=env, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
+    try:
+        assert process.stdout.readline().decode() == f"LISTENING {env['SWINGPLATE_PORT']}\n"
+        refused = cli(env, "--attempts", "1", "info")
+        assert refused.returncode == 6 and "--token-file" in refused.stderr, refused.stderr
+        assert cli({**env, "SWINGPLATE_TOKEN": token}, "info").returncode == 0
+        assert healthcheck(runtime_stage, env) == 0, "the HEALTHCHECK needs no token"
+    finally:
+        process.send_signal(signal.SIGTERM)
+        process.wait(timeout=60)

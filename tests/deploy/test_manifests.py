@@ -200,6 +200,39 @@ def test_server_deployment_probes_drains_and_keeps_the_database_on_a_volume(k8s,
         f"terminationGracePeriodSeconds must exceed preStop + drain delay + grace = {drain} s"
 
 
+def test_server_reads_its_token_file_from_a_secret_and_never_runs_unauthenticated(k8s):
+    spec = pod_spec(server_deployment(k8s))
+    (server,) = spec["containers"]
+    env = env_of(server)
+    words = server.get("command", []) + server.get("args", [])
+    assert "SWINGPLATE_ALLOW_UNAUTHENTICATED" not in env and "--allow-unauthenticated" not in words
+    token_file = PurePosixPath(env["SWINGPLATE_TOKEN_FILE"]["value"])
+    (mount,) = [m for m in server["volumeMounts"] if token_file.parent == PurePosixPath(m["mountPath"])]
+    assert mount.get("readOnly") is True
+    (volume,) = [v for v in spec["volumes"] if v["name"] == mount["name"]]
+    secret = volume["secret"]
+    assert secret.get("optional") is not True, "no pod may start without its tokens"
+    assert [i["path"] for i in secret["items"]] == [token_file.name]
+    assert secret["defaultMode"] & 0o007 == 0, "not readable by other users"
+    # The server's user reads it through the pod's fsGroup.
+    assert spec["securityContext"]["fsGroup"] == spec["securityContext"]["runAsGroup"]
+    assert secret["defaultMode"] & 0o040
+
+
+def test_sweep_job_authenticates_with_a_token_from_a_secret(k8s):
+    for c in containers(pod_spec(only(k8s, "Job"))):
+        ref = env_of(c)["SWINGPLATE_TOKEN"]["valueFrom"]["secretKeyRef"]
+        assert ref["name"] and ref["key"] and ref.get("optional") is not True, c["name"]
+
+
+def test_compose_servers_are_unauthenticated_only_explicitly_and_on_loopback(compose):
+    for name, s in compose["services"].items():
+        if runs_server(s):
+            assert s["environment"].get("SWINGPLATE_ALLOW_UNAUTHENTICATED") == "1", name
+            for mapping in s.get("ports", []):
+                assert mapping.startswith("127.0.0.1:"), f"{name}: unauthenticated, so loopback only"
+
+
 def test_service_is_headless_and_selects_the_servers(k8s):
     service = grpc_service(k8s)
     assert service["spec"].get("clusterIP") == "None", "headless (clients balance over the pods themselves)"
@@ -264,7 +297,7 @@ def test_dashboard_runs_beside_the_replicas_over_the_headless_service(k8s):
     assert names.index("POD_NAMESPACE") == 0, "defined before the command uses it"
     assert env_of(gateway)["POD_NAMESPACE"]["valueFrom"]["fieldRef"]["fieldPath"] == "metadata.namespace"
     token = env_of(gateway).get("SWINGPLATE_TOKEN", {}).get("valueFrom", {}).get("secretKeyRef", {})
-    assert token.get("optional") is True, "the token Secret is optional (no auth on the server yet)"
+    assert token.get("optional") is True, "the token Secret is optional (pages may send their own)"
     # It listens on every interface of the pod, on its container port; the probes
     # pass its Host check (localhost) and ask its own status page.
     listen = flag(words, "--listen")

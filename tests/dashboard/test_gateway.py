@@ -15,6 +15,7 @@ import time
 import grpc
 import pytest
 
+import swingplate
 from dashboard_support import (GatewayProcess, RawResponse, call_lines, parse_events, request,
                                stream_events, wait_for)
 
@@ -262,6 +263,36 @@ def test_bearer_tokens_are_forwarded_as_metadata(tmp_path):
     finally:
         gateway.stop()
         recorder.server.stop(0)
+
+
+def test_tokens_reach_a_server_with_a_token_file(tmp_path):
+    """docs/security.md: the gateway's own token and a page's token are the
+    principals the server sees; no token is 401, another's job 404."""
+    alice, bob = "alice-token-0123456789", "bob-token-0123456789"
+    (tmp_path / "tokens").write_text(f"{alice} alice\n{bob} bob\n")
+    (tmp_path / "gateway-token").write_text(alice + "\n")
+    server = swingplate.LocalServer(os.environ.get("SWINGPLATE_SERVER"), db=str(tmp_path / "jobs.db"),
+                                    args=["--token-file", str(tmp_path / "tokens")]).start()
+    gateways = []
+    try:
+        anonymous = GatewayProcess(server.target)
+        gateways.append(anonymous)
+        as_alice = GatewayProcess(server.target, ["--token-file", str(tmp_path / "gateway-token")])
+        gateways.append(as_alice)
+        assert request(anonymous.port, "GET", "/api/model-info")[0] == 401
+        assert request(anonymous.port, "GET", "/api/model-info", headers={"Authorization": f"Bearer {bob}"})[0] == 200
+        status, _, text = request(as_alice.port, "POST", "/api/jobs", {"request_id": "dash-auth", "scenario": SEMICYCLE})
+        assert status == 200, text
+        job_id = json.loads(text)["job_id"]
+        assert request(as_alice.port, "GET", f"/api/jobs/{job_id}")[0] == 200
+        assert job_id in request(as_alice.port, "GET", "/api/jobs")[2]
+        as_bob = {"Authorization": f"Bearer {bob}"}  # the page's token wins over the gateway's
+        assert request(as_alice.port, "GET", f"/api/jobs/{job_id}", headers=as_bob)[0] == 404
+        assert job_id not in request(as_alice.port, "GET", "/api/jobs", headers=as_bob)[2]
+    finally:
+        for g in gateways:
+            g.stop()
+        server.close()
 
 
 def test_job_results_download_as_csv(gateway, client):

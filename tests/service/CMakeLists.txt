@@ -63,5 +63,3 @@ foreach(test worker_pool_test task_window_test stream_outlet_test)
   target_compile_options(service_${test} PRIVATE ${SWINGPLATE_WARNINGS})
   gtest_discover_tests(service_${test} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS service TIMEOUT 120)
 endforeach()
-# Writes a job database in the schema before owners existed.
-target_link_libraries(service_auth_test PRIVATE SQLite::SQLite3)

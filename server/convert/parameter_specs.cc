@@ -5,16 +5,16 @@
 #include <limits>
 #include <unordered_map>
 
+#include "solver/parameters.h"
+
 namespace swingplate::convert {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// The largest magnitude a positive physical quantity may have (SI units): far
-// beyond any mechanism, and small enough that the model's products of two or
-// three quantities (sqrt(3 c m4), m g l, ...) stay finite, so that a value
-// like plate.mass_kg = 1e300 is refused at its own field instead of surfacing
-// as an infinite viscosity.
-constexpr double kMaxMagnitude = 1e15;
+// The solver's magnitude bound, also on the fields as typed, so that
+// plate.mass_kg = 1e300 is refused at its own field instead of surfacing as
+// an infinite viscosity.
+constexpr double kMaxMagnitude = kMaxParameterMagnitude;
 
 // Range shorthands: the rules of ValidateScenario (server/solver) on one field.
 struct Range {
@@ -24,6 +24,9 @@ struct Range {
 constexpr Range kAny{-kInf, kInf, false, false};
 constexpr Range kPositive{0.0, kMaxMagnitude, true, false};
 constexpr Range kNonNegative{0.0, kMaxMagnitude, false, false};
+// D: far beyond critical damping at 1000, and beta = 2 D sqrt(3 c m4) / 3 then
+// stays within the magnitude bound for the stiffnesses and masses of the paper.
+constexpr Range kDampingFactor{0.0, 1000.0, false, false};
 // Bounded above by a solver rule relative to another field instead (L1(0)
 // within 10 % of l1, d_k <= l_k).
 constexpr Range kPositiveRelative{0.0, kInf, true, false};
@@ -54,7 +57,7 @@ std::vector<ParameterSpec> BuildSpecs() {
       "beta: dashpot viscosity of every member without its own value; exclusive with "
       "model.damping_factor "
       "(the default comes from D = 0.1)");
-  add("model.damping_factor", "1", kNonNegative,
+  add("model.damping_factor", "1", kDampingFactor,
       "D: damping factor of every member without its own value, beta_k = 2 D sqrt(3 c_k m4) / 3; "
       "exclusive "
       "with model.viscosity_n_s_per_m; paper range 0.005..0.3");
@@ -90,7 +93,7 @@ std::vector<ParameterSpec> BuildSpecs() {
     add(p + "viscosity_n_s_per_m", "N s/m", kNonNegative,
         "beta" + n + ": dashpot viscosity of member " + n +
             " (overrides the model's value; exclusive with " + p + "damping_factor)");
-    add(p + "damping_factor", "1", kNonNegative,
+    add(p + "damping_factor", "1", kDampingFactor,
         "D" + n + ": beta" + n + " = 2 D" + n + " sqrt(3 c" + n +
             " m4) / 3 (overrides the model's value; exclusive with " + p + "viscosity_n_s_per_m)");
   }

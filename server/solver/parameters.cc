@@ -62,6 +62,8 @@ void Check(double v, bool ok, const std::string& field, const char* rule, Proble
     problems->Add(field, "must be a finite number");
   } else if (!ok) {
     problems->Add(field, rule);
+  } else if (std::abs(v) > kMaxParameterMagnitude) {
+    problems->Add(field, "must be <= 1e+15 in magnitude (the largest accepted)");
   }
 }
 

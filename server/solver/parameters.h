@@ -74,7 +74,14 @@ double DampingFactorFromViscosity(double viscosity, double stiffness, double pla
 // member is shifted by Db (b1 -= Db, b2 += Db).
 void ApplyDesignVariant(Parameters* p, double delta_l, double delta_b);
 
-// Rejects non-finite, non-positive and geometrically impossible values. The
+// The largest magnitude any parameter may have (SI units): far beyond any
+// mechanism, and small enough that the model's products of two or three of
+// them (sqrt(3 c m4), m g l, ...) stay finite. Checked on the resolved values,
+// so derived ones (l2 + Dl, a viscosity from D) are bounded too.
+inline constexpr double kMaxParameterMagnitude = 1e15;
+
+// Rejects non-finite, non-positive, too large (kMaxParameterMagnitude) and
+// geometrically impossible values. The
 // field names are the scenario API's paths (proto/swingplate/v1/scenario.proto)
 // so that an error points at what the user typed. Every problem is reported
 // (InvalidArguments, one per field; see status/problem_list.h).

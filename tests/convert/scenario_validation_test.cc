@@ -122,6 +122,9 @@ const InvalidCase kInvalidCases[] = {
     {"HugePlateMass", R"({"model": {"plate": {"mass_kg": 1e300}}})", "model.plate.mass_kg"},
     {"HugeStiffness", R"({"model": {"stiffness_n_per_m": 1e300}})", "model.stiffness_n_per_m"},
     {"UnknownStopKind", R"({"stop": {"kind": 9}})", "stop.kind"},
+    // ... and so are derived ones (link 2's resolved length l2 + Dl; found by
+    // scenario_binary_fuzzer: the resolved message did not resolve again).
+    {"HugeDerivedLength", R"({"model": {"delta_l_m": 9e74}})", "model.delta_l_m"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Cases, InvalidScenarioTest, ::testing::ValuesIn(kInvalidCases),

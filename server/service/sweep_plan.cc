@@ -241,18 +241,19 @@ Status SweepPlan::MakePoint(uint64_t index, v1::Scenario* scenario,
     return Status::Ok();
   }
   *scenario = base_;
+  Status first_error;
   for (size_t a = 0; a < axes_.size(); ++a) {
     const double value = axes_[a].Value(Pick(a, index));
-    if (parameters != nullptr) {
+    if (parameters != nullptr) {  // every axis value, also of an invalid point
       v1::AxisValue av;
       av.set_field(axes_[a].field);
       av.set_value(value);
       parameters->push_back(std::move(av));
     }
     Status s = convert::SetScenarioNumber(scenario, axes_[a].field, value, axes_[a].field);
-    if (!s.ok()) return s;
+    if (!s.ok() && first_error.ok()) first_error = s;
   }
-  return Status::Ok();
+  return first_error;
 }
 
 v1::Scenario SweepPlan::PointScenario(uint64_t index,

@@ -56,9 +56,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     return 0;
   }
   FUZZ_CHECK(plan.size() >= 1 && plan.size() <= fuzz::kMaxPoints);
-  fuzz::CheckPoints(plan);
   const grpc::Status valid = plan.ValidatePoints(limits);
   FUZZ_CHECK(valid.ok() || valid.error_code() == grpc::StatusCode::INVALID_ARGUMENT ||
              valid.error_code() == grpc::StatusCode::RESOURCE_EXHAUSTED);
+  // Points hold their axis values when the plan's points are valid (an axis
+  // value an integer field cannot take, a fraction, is refused here instead).
+  if (valid.ok()) fuzz::CheckPoints(plan);
   return 0;
 }

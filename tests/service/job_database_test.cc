@@ -28,14 +28,7 @@ v1::Job SubmitAndWait(v1::JobService::Stub& jobs, const std::string& request_id,
   v1::Job job;
   grpc::ClientContext context;
   EXPECT_TRUE(jobs.SubmitJob(&context, request, &job).ok());
-  const auto until = std::chrono::steady_clock::now() + seconds(30);
-  while (!service::IsTerminal(job.state()) && std::chrono::steady_clock::now() < until) {
-    std::this_thread::sleep_for(milliseconds(20));
-    v1::GetJobRequest get;
-    get.set_job_id(job.job_id());
-    grpc::ClientContext c;
-    EXPECT_TRUE(jobs.GetJob(&c, get, &job).ok());
-  }
+  job = PollUntilJobEnds(jobs, job, seconds(30));
   EXPECT_EQ(job.state(), v1::JOB_STATE_SUCCEEDED);
   return job;
 }

@@ -22,6 +22,7 @@
 #include "google/rpc/error_details.pb.h"
 #include "google/rpc/status.pb.h"
 #include "service/call_log.h"
+#include "service/job_store.h"
 
 namespace swingplate::testing {
 
@@ -362,6 +363,18 @@ void ExpectBadRequest(const grpc::Status& status, const std::string& field) {
   ASSERT_GE(bad.field_violations_size(), 1);
   EXPECT_EQ(bad.field_violations(0).field(), field);
   EXPECT_FALSE(bad.field_violations(0).description().empty());
+}
+
+v1::Job PollUntilJobEnds(v1::JobService::Stub& jobs, v1::Job job, std::chrono::seconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (!service::IsTerminal(job.state()) && std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    v1::GetJobRequest get;
+    get.set_job_id(job.job_id());
+    grpc::ClientContext c;
+    EXPECT_TRUE(jobs.GetJob(&c, get, &job).ok());
+  }
+  return job;
 }
 
 std::vector<std::string> ViolationFields(const grpc::Status& status) {

@@ -141,6 +141,9 @@ ReferenceRun RunInLibrary(const v1::Scenario& scenario);
 
 // Checks of the google.rpc details in a status.
 void ExpectBadRequest(const grpc::Status& status, const std::string& field);
+// Polls GetJob (every 20 ms, at most `timeout`) until `job` is terminal; the
+// job as last read. A failed GetJob is a test failure.
+v1::Job PollUntilJobEnds(v1::JobService::Stub& jobs, v1::Job job, std::chrono::seconds timeout);
 // The field of every FieldViolation of an INVALID_ARGUMENT status, in order.
 std::vector<std::string> ViolationFields(const grpc::Status& status);
 void ExpectQuotaFailure(const grpc::Status& status, const std::string& subject);

@@ -25,19 +25,18 @@ TaskWindow::TaskWindow(WorkerPool* pool, std::vector<uint64_t> items, unsigned w
 void TaskWindow::Pump() {
   auto self = shared_from_this();
   for (;;) {
+    // Room is checked, then the gate asked outside the lock (it may take other
+    // locks: the outlet), then the item taken under the lock again. Taking the
+    // item before the gate and handing it back after a refusal would race with
+    // another Pump that took the next one: an item run twice, one never.
+    if (!HasRoom()) break;
+    if (gate_ && !gate_()) break;
     uint64_t item = 0;
     {
       MutexLock lock(&mu_);
-      if (stopped_ || next_ >= items_.size() || in_flight_ >= window_) break;
+      if (!HasRoomLocked()) break;
       item = items_[next_++];
       ++in_flight_;
-    }
-    // The gate is asked outside the lock: it may take other locks (the outlet).
-    if (gate_ && !gate_()) {
-      MutexLock lock(&mu_);
-      --next_;
-      --in_flight_;
-      break;
     }
     // Finished() runs whatever the item does: a run that throws (its owner
     // should have guarded it) stops the window instead of hanging it. A
@@ -74,6 +73,15 @@ void TaskWindow::Stop() {
     call_done = TakeDoneLocked();
   }
   if (call_done) done_(true);
+}
+
+bool TaskWindow::HasRoom() const {
+  MutexLock lock(&mu_);
+  return HasRoomLocked();
+}
+
+bool TaskWindow::HasRoomLocked() const {
+  return !stopped_ && next_ < items_.size() && in_flight_ < window_;
 }
 
 uint64_t TaskWindow::finished() const {

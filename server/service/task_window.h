@@ -43,6 +43,9 @@ class TaskWindow : public std::enable_shared_from_this<TaskWindow> {
   TaskWindow(WorkerPool* pool, std::vector<uint64_t> items, unsigned window, Run run, Done done,
              Gate gate);
   void Finished() EXCLUDES(mu_);
+  // Another item may be launched (not stopped, items left, window not full).
+  bool HasRoom() const EXCLUDES(mu_);
+  bool HasRoomLocked() const REQUIRES(mu_);
   // True when `done` must be called now (and marks it called).
   bool TakeDoneLocked() REQUIRES(mu_);
 

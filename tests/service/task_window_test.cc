@@ -163,6 +163,40 @@ TEST(TaskWindowTest, ClosedGateHoldsItemsUntilTheNextPump) {
   EXPECT_FALSE(done.Stopped());
 }
 
+// Pumps race each other and the gate sometimes refuses (a slow reader's
+// stream): every item still runs exactly once. An item reserved before the
+// gate and handed back after a refusal once let a racing Pump run the next
+// item twice and skip this one (a sweep ended without one of its points).
+TEST(TaskWindowTest, RacingPumpsAndARefusingGateRunEveryItemExactlyOnce) {
+  constexpr int kItems = 2000;
+  WorkerPool pool(4);
+  std::vector<std::atomic<int>> runs(kItems);
+  std::atomic<unsigned> asked{0};
+  DoneRecord done;
+  std::vector<uint64_t> items(kItems);
+  for (int i = 0; i < kItems; ++i) items[i] = static_cast<uint64_t>(i);
+  auto window = TaskWindow::Create(
+      &pool, std::move(items), 8, [&](uint64_t i) { ++runs[i]; }, done.Callback(),
+      [&] { return ++asked % 3 != 0; });
+  std::atomic<bool> finished{false};
+  std::vector<std::thread> pumps;
+  for (int t = 0; t < 3; ++t) {
+    pumps.emplace_back([&] {
+      while (!finished.load()) window->Pump();
+    });
+  }
+  const bool called = done.WaitForCall();
+  finished = true;
+  for (std::thread& t : pumps) t.join();
+  pool.Stop();
+  ASSERT_TRUE(called);
+  EXPECT_FALSE(done.Stopped());
+  int wrong = 0;
+  for (int i = 0; i < kItems; ++i) wrong += runs[i].load() != 1;
+  EXPECT_EQ(wrong, 0) << "items that did not run exactly once";
+  EXPECT_EQ(done.Calls(), 1);
+}
+
 TEST(TaskWindowTest, StoppedPoolEndsTheWindowAsStopped) {
   WorkerPool pool(1);
   pool.Stop();

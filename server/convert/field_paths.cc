@@ -164,6 +164,18 @@ Result<std::string> CanonicalScenarioPath(std::string_view path_or_alias,
   return path;
 }
 
+std::string ExclusiveScenarioField(std::string_view canonical_path) {
+  constexpr std::string_view kViscosity = "viscosity_n_s_per_m";
+  constexpr std::string_view kDamping = "damping_factor";
+  const size_t dot = canonical_path.rfind('.');
+  if (!StartsWith(canonical_path, "model.") || dot == std::string_view::npos) return "";
+  const std::string_view leaf = canonical_path.substr(dot + 1);
+  const std::string level(canonical_path.substr(0, dot + 1));
+  if (leaf == kViscosity) return level + std::string(kDamping);
+  if (leaf == kDamping) return level + std::string(kViscosity);
+  return "";
+}
+
 Status SetScenarioNumber(v1::Scenario* scenario, std::string_view canonical_path, double value,
                          std::string_view field_name_for_errors) {
   const std::string name(field_name_for_errors.empty() ? canonical_path : field_name_for_errors);
@@ -172,17 +184,13 @@ Status SetScenarioNumber(v1::Scenario* scenario, std::string_view canonical_path
   Result<FieldChain> chain = ResolveNumericPath(*v1::Scenario::descriptor(), *path, name);
   if (!chain.ok()) return chain.status();
   if (Status s = WriteNumber(scenario, *chain, value, name); !s.ok()) return s;
-  // Viscosity and damping factor are exclusive at one level: the value just set
-  // replaces the other, so a sweep over beta works on a base given by D.
-  const std::string& leaf = chain->back()->name();
-  const char* other = leaf == "viscosity_n_s_per_m" ? "damping_factor"
-                      : leaf == "damping_factor"    ? "viscosity_n_s_per_m"
-                                                    : nullptr;
-  if (other != nullptr) {
+  const std::string other = ExclusiveScenarioField(*path);
+  if (!other.empty()) {
     Message* parent = scenario;
     for (size_t i = 0; i + 1 < chain->size(); ++i)
       parent = parent->GetReflection()->MutableMessage(parent, (*chain)[i]);
-    parent->GetReflection()->ClearField(parent, parent->GetDescriptor()->FindFieldByName(other));
+    const std::string leaf = other.substr(other.rfind('.') + 1);
+    parent->GetReflection()->ClearField(parent, parent->GetDescriptor()->FindFieldByName(leaf));
   }
   return Status::Ok();
 }

@@ -25,7 +25,14 @@ namespace swingplate::convert {
 Result<std::string> CanonicalScenarioPath(std::string_view path_or_alias,
                                           std::string_view field_name_for_errors);
 
-// Sets the numeric field (creating parent messages; oneof parents are selected).
+// The field that setting `canonical_path` clears: viscosity and damping factor
+// are exclusive at one level (model.* or model.linkK.*), so a sweep over beta
+// works on a base given by D. "" for every other field. Two sweep axes on
+// such a pair would clear each other (SweepPlan refuses them).
+std::string ExclusiveScenarioField(std::string_view canonical_path);
+
+// Sets the numeric field (creating parent messages; oneof parents are selected)
+// and clears its ExclusiveScenarioField.
 // Integer fields require an integral value.
 Status SetScenarioNumber(v1::Scenario* scenario, std::string_view canonical_path, double value,
                          std::string_view field_name_for_errors);

@@ -17,6 +17,10 @@
 // socket syscalls do not run on the solver's worker; writes chained from
 // OnWriteDone() start on the gRPC thread that completed the previous one.
 //
+// Failures: nothing the outlet runs may throw on a gRPC thread. A message
+// whose `prepare` fails (no memory) ends the stream with that status (Guard,
+// call_guard.h) and cancels the producer; hooks that throw are logged.
+//
 // Lifetime: Create() returns the reactor for the handler to hand to gRPC and
 // a shared_ptr the producer keeps. The reactor deletes itself in OnDone(); the
 // outlet never touches it after Finish() (the decision to write or finish is
@@ -40,6 +44,7 @@
 #include <optional>
 #include <utility>
 
+#include "service/call_guard.h"
 #include "service/stream_gauges.h"
 #include "service/worker_pool.h"
 #include "sync/mutex.h"
@@ -225,6 +230,9 @@ class StreamOutlet {
                                          std::memory_order_relaxed);
   }
 
+  // Runs on producers and on gRPC threads: nothing here may throw (Guard), or
+  // a gRPC thread would abort the server and a producer's stream would hang
+  // with a write marked in flight that never started.
   void Perform(Action action, bool defer_write = false) EXCLUDES(mu_) {
     if (action.write != nullptr) {
       // The reactor stays alive: no Finish() until this write's OnWriteDone().
@@ -232,14 +240,38 @@ class StreamOutlet {
       Reactor* reactor = reactor_;
       Response* message = action.write;
       auto write = [this, reactor, message] {
-        if (prepare_) prepare_(message);
+        grpc::Status prepared = Guard("stream write", [&] {
+          if (prepare_) prepare_(message);
+        });
+        if (!prepared.ok()) return AbandonWrite(std::move(prepared));
         reactor->StartWrite(message);
       };
-      if (!defer_write || writer_ == nullptr || !writer_->Submit(write)) write();
+      bool deferred = false;
+      if (defer_write && writer_ != nullptr) {
+        (void)Guard("stream write", [&] { deferred = writer_->Submit(write); });
+      }
+      if (!deferred) write();
     }
     if (action.finish) reactor_->Finish(*action.finish);
-    if (action.resume) action.resume();
-    if (action.cancel_hook) action.cancel_hook();
+    if (action.resume) (void)Guard("stream resume", action.resume);
+    if (action.cancel_hook) (void)Guard("stream cancel hook", action.cancel_hook);
+  }
+
+  // The message chosen for writing could not be prepared (no memory): the
+  // stream ends with `status` and the producer sees the call as cancelled.
+  void AbandonWrite(grpc::Status status) EXCLUDES(mu_) {
+    Action action;
+    {
+      MutexLock lock(&mu_);
+      write_in_flight_ = false;
+      if (!closing_ || final_status_.ok()) final_status_ = std::move(status);
+      closing_ = true;
+      cancelled_ = true;
+      cancel_flag_.store(true);
+      action = AdvanceLocked();
+      cv_.NotifyAll();
+    }
+    Perform(std::move(action));
   }
 
   // A failed write means the stream is broken: the client went away.
@@ -276,7 +308,7 @@ class StreamOutlet {
       resume = std::exchange(resume_, nullptr);
       cancel_hook = std::exchange(cancel_hook_, nullptr);
     }
-    if (on_done_) on_done_(status);
+    if (on_done_) (void)Guard("stream done", [&] { on_done_(status); });
   }
 
   const size_t capacity_;

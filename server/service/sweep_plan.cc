@@ -170,6 +170,10 @@ SweepPlan::Axis SweepPlan::ParseAxis(const v1::Axis& axis, size_t a, Violations*
       if (axes_[b].field == out.field) {
         violations->Add(where + ".field",
                         "repeats " + Indexed(prefix_, "axes", b) + " (" + out.field + ")");
+      } else if (axes_[b].field == convert::ExclusiveScenarioField(out.field)) {
+        violations->Add(where + ".field", out.field + " and " + Indexed(prefix_, "axes", b) + " (" +
+                                              axes_[b].field +
+                                              ") are exclusive: setting one clears the other");
       }
     }
   }

@@ -126,6 +126,20 @@ TEST_F(ErrorsTest, InvalidSweeps) {
   second->mutable_list()->add_values(1e8);
   ExpectBadRequest(Sweep(request), "sweep.axes[1].field");
 
+  // Viscosity and damping factor of one level clear each other when set: two
+  // axes on them would sweep neither (a fuzzer finding); other levels are free.
+  v1::SweepRequest exclusive = request;
+  exclusive.mutable_sweep()->mutable_axes(0)->set_field("model.link2.damping_factor");
+  exclusive.mutable_sweep()->mutable_axes(1)->set_field("model.link2.viscosity_n_s_per_m");
+  const grpc::Status both = Sweep(exclusive);
+  ExpectBadRequest(both, "sweep.axes[1].field");
+  EXPECT_NE(both.error_message().find("exclusive"), std::string::npos) << both.error_message();
+  exclusive.mutable_sweep()->mutable_axes(1)->set_field("model.link3.viscosity_n_s_per_m");
+  exclusive.mutable_sweep()->mutable_axes(1)->mutable_list()->set_values(0, 2e4);
+  exclusive.mutable_sweep()->mutable_axes(0)->clear_linear();
+  exclusive.mutable_sweep()->mutable_axes(0)->mutable_list()->add_values(0.2);
+  EXPECT_TRUE(Sweep(exclusive).ok());
+
   second->set_field("dl");
   request.mutable_sweep()->set_combination(v1::COMBINATION_ZIP);  // 3 vs 1 values
   ExpectBadRequest(Sweep(request), "sweep.axes[1]");

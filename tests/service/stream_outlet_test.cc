@@ -18,6 +18,7 @@
 #include <future>
 #include <memory>
 #include <mutex>
+#include <new>
 #include <optional>
 #include <string>
 #include <thread>
@@ -163,6 +164,37 @@ TEST_F(StreamOutletTest, DeliversEveryMessageInPushOrderThenTheCloseStatus) {
   ASSERT_TRUE(done.has_value());
   EXPECT_EQ(done->error_code(), grpc::StatusCode::ABORTED);
   EXPECT_TRUE(outlet->closed());
+}
+
+// A message that cannot be prepared for writing (no memory, on the writer's
+// or a gRPC thread) ends the stream with RESOURCE_EXHAUSTED instead of
+// aborting the server or hanging it with a write that never started; the
+// producer sees the call as cancelled and its further pushes are refused.
+TEST_F(StreamOutletTest, AMessageThatCannotBePreparedEndsTheStreamWithTheFailure) {
+  grpc::ClientContext context;
+  auto reader = Open(&context, 8);
+  std::shared_ptr<Outlet> outlet = service_->NextOutlet();
+  ASSERT_NE(outlet, nullptr);
+  outlet->SetPrepare([](v1::SimulateResponse* m) {
+    if (m->batch().sequence() == 2) throw std::bad_alloc();
+  });
+  for (uint64_t i = 0; i < 2; ++i) ASSERT_TRUE(outlet->Push(Message(i)));
+  v1::SimulateResponse m;
+  ASSERT_TRUE(reader->Read(&m));
+  ASSERT_TRUE(reader->Read(&m));
+  EXPECT_EQ(m.batch().sequence(), 1u);
+  ASSERT_TRUE(outlet->Push(Message(2)));
+  EXPECT_FALSE(reader->Read(&m));
+  const grpc::Status status = reader->Finish();
+  EXPECT_EQ(status.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED) << status.error_message();
+  EXPECT_NE(status.error_message().find("stream write"), std::string::npos)
+      << status.error_message();
+  EXPECT_TRUE(outlet->cancelled());
+  EXPECT_FALSE(outlet->Push(Message(3)));
+  outlet->Close(grpc::Status::OK);  // ignored: the stream has ended
+  std::optional<grpc::Status> done = service_->NextDone();
+  ASSERT_TRUE(done.has_value());
+  EXPECT_EQ(done->error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED);
 }
 
 TEST_F(StreamOutletTest, WritesStartOnTheProducersThreadWithoutAWriterPool) {

@@ -66,8 +66,11 @@ spec:
           # The job store within the database volume (2Gi): all jobs may take
           # 1.5 GB (SQLite's pages and WAL need the rest), one job 1 GB, and
           # finished jobs beyond 1 GB are removed, the earliest first.
+          # Memory (docker/README.md, Sizing): 2 workers x 0.61 GB at the
+          # default --max-samples-per-call plus 16 streams x 10 queued
+          # messages x 4 MiB fit the 2Gi limit below.
           args: ["--max-stored-job-bytes", "1500000000", "--max-job-bytes", "1000000000",
-                 "--job-retention-bytes", "1000000000"]
+                 "--job-retention-bytes", "1000000000", "--max-concurrent-streams", "16"]
           ports:
             - name: grpc
               containerPort: 50051
@@ -94,10 +97,10 @@ spec:
           resources:
             requests:
               cpu: "2"
-              memory: 128Mi
+              memory: 2Gi
             limits:
               cpu: "2"
-              memory: 512Mi
+              memory: 2Gi
           # Native gRPC probes (grpc.health.v1, Kubernetes >= 1.24): the server
           # reports NOT_SERVING while it drains, so readiness drops at once.
           startupProbe:

@@ -163,7 +163,7 @@ class EvaluateReactor final : public grpc::ServerUnaryReactor {
         violations.Add(scenario.status(), where);
         continue;
       }
-      if (grpc::Status limit = CheckRunLimits(*scenario, env_.limits, where); !limit.ok())
+      if (grpc::Status limit = ApplyRunLimits(&*scenario, env_.limits, where); !limit.ok())
         return limit;
       const size_t base = runs_.size();
       base_runs_.push_back(base);
@@ -191,7 +191,7 @@ class EvaluateReactor final : public grpc::ServerUnaryReactor {
       v1::Scenario copy = message;
       if (!convert::SetScenarioNumber(&copy, path, x, field).ok()) return std::nullopt;
       Result<Scenario> s = convert::ResolveScenario(copy);
-      if (!s.ok()) return std::nullopt;
+      if (!s.ok() || !ApplyRunLimits(&*s, env_.limits, field).ok()) return std::nullopt;
       runs_.push_back({std::move(s).value(), message.label(), {}});
       return runs_.size() - 1;
     };

@@ -62,9 +62,10 @@ JobCost BoundJobCost(const v1::SubmitJobRequest& request, const SweepPlan& plan,
     const uint64_t i = plan.first() + counted++;  // sweep indices
     Result<Scenario> scenario = convert::ResolveScenario(plan.PointScenario(i, nullptr));
     // Points were validated before; an unresolvable one counts at the cap.
+    const bool runs = scenario.ok() && ApplyRunLimits(&*scenario, options.limits, "").ok();
     const uint64_t run =
-        scenario.ok() ? DecimatedCount(WorstCaseWork(*scenario).samples, options.layout.decimation)
-                      : kUnbounded;
+        runs ? DecimatedCount(WorstCaseWork(*scenario).samples, options.layout.decimation)
+             : kUnbounded;
     samples = SaturatingAdd(samples, std::min(cap, run));
     if (samples > options.limits.max_samples_per_call) break;
   }

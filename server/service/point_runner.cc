@@ -7,6 +7,7 @@
 #include "service/column_batch.h"
 #include "service/rpc_errors.h"
 #include "service/scenario_run.h"
+#include "service/service_limits.h"
 #include "solver/simulation.h"
 
 namespace swingplate::service {
@@ -80,6 +81,12 @@ grpc::Status RunPoint(const SweepPlan& plan, uint64_t index, const PointOptions&
     result->mutable_summary()->set_message(scenario.status().message());
     result->mutable_summary()->set_label(message.label());
     return grpc::Status::OK;
+  }
+  // Checked before the sweep started; applied again for DP45's capped budget.
+  if (grpc::Status limit =
+          ApplyRunLimits(&*scenario, options.limits, "point " + std::to_string(index));
+      !limit.ok()) {
+    return limit;
   }
   if (!options.history) {
     *result->mutable_summary() = RunToSummary(*scenario, message.label(), stop);

@@ -1,5 +1,6 @@
 #include "service/service_limits.h"
 
+#include <algorithm>
 #include <string>
 
 #include "service/rpc_errors.h"
@@ -34,19 +35,23 @@ uint64_t StepCountBound(const Scenario& scenario) {
   return SaturatingCeil(SimulatedTimeBound(scenario) / scenario.solver.max_step);
 }
 
-grpc::Status CheckRunLimits(const Scenario& scenario, const ServiceLimits& limits,
+grpc::Status ApplyRunLimits(Scenario* scenario, const ServiceLimits& limits,
                             std::string_view where) {
-  const double time = SimulatedTimeBound(scenario);
+  const double time = SimulatedTimeBound(*scenario);
   if (time > limits.max_simulated_time_s) {
     return ResourceExhausted("max_simulated_time_s",
                              std::string(where) + " simulates up to " + FormatNumber(time) +
                                  " s, limit " + FormatNumber(limits.max_simulated_time_s) + " s");
   }
-  const uint64_t steps = StepCountBound(scenario);
+  const uint64_t steps = StepCountBound(*scenario);
   if (steps > limits.max_samples_per_call) {
     return ResourceExhausted("max_samples_per_call",
                              std::string(where) + " computes up to " + std::to_string(steps) +
                                  " steps, limit " + std::to_string(limits.max_samples_per_call));
+  }
+  if (scenario->solver.integrator != IntegratorKind::kRungeKutta4) {
+    uint64_t& budget = scenario->solver.max_step_attempts;
+    budget = std::min(budget, std::max<uint64_t>(1, limits.max_samples_per_call));
   }
   return grpc::Status::OK;
 }

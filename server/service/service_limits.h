@@ -15,6 +15,18 @@
 
 namespace swingplate::service {
 
+// Memory per worker (a stated bound, checked by a test against a real server
+// and used to size the Kubernetes memory limit, docker/README.md): a run keeps
+// 41 bytes per step of summary series (5 doubles and a flag, solver/
+// simulation.cc) and copies one 8-byte series when a vector grows, so one
+// worker holds at most kRunBytesPerStep x max_samples_per_call plus
+// kWorkerOverheadBytes (a point's history, at most 16 MiB of doubles growing
+// by doubling, one response message of max_message_bytes and its copy). At
+// the default limit: 0.56 GB + 48 MiB per worker (measured: 48 bytes per
+// step, RK4 and DP45 runs at the limit side by side).
+inline constexpr uint64_t kRunBytesPerStep = 56;
+inline constexpr uint64_t kWorkerOverheadBytes = uint64_t{48} << 20;
+
 struct ServiceLimits {
   // Samples one call may send (Simulate; summed over the points of a sweep or
   // job with histories) and steps one scenario may compute (a step computes one
@@ -50,14 +62,21 @@ struct ServiceLimits {
 double SimulatedTimeBound(const Scenario& scenario);
 // Steps the run computes, saturating (no out-of-range conversion for
 // step_s = 1e-300): RK4 the solver's worst case (solver/work_bound.h: at most
-// its step budget); DP45 at least T / max_step (its worst case is the step
-// budget solver.max_step_attempts, not checked against the sample limit here).
+// its step budget); DP45 at least T / max_step (its steps are known only by
+// taking them: ApplyRunLimits caps its budget instead).
 uint64_t StepCountBound(const Scenario& scenario);
 
-// RESOURCE_EXHAUSTED when one scenario's run is over max_simulated_time_s or
-// would compute more than max_samples_per_call steps; `where` names the
-// scenario in the message ("scenario", "scenarios[3]").
-grpc::Status CheckRunLimits(const Scenario& scenario, const ServiceLimits& limits,
+// The limits one scenario's run gets, applied to the resolved scenario before
+// it runs (every Simulate, Evaluate run, sweep and job point):
+// - RESOURCE_EXHAUSTED when it simulates over max_simulated_time_s or must
+//   compute more than max_samples_per_call steps (RK4: known exactly; DP45:
+//   T / max_step already over it); `where` names the scenario in the message
+//   ("scenario", "scenarios[3]");
+// - otherwise DP45's step budget solver.max_step_attempts is lowered to
+//   max_samples_per_call, so an adaptive run that would take more steps ends
+//   RUN_STATUS_STEP_LIMIT at the limit instead of running on (its summary
+//   series hold about 50 bytes per step: the limit bounds a worker's memory).
+grpc::Status ApplyRunLimits(Scenario* scenario, const ServiceLimits& limits,
                             std::string_view where);
 
 }  // namespace swingplate::service

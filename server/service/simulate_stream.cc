@@ -395,7 +395,7 @@ void BeginSimulate(const v1::SimulateRequest& request, const ServiceEnvironment&
     outlet->Close(violations.ToStatus());
     return;
   }
-  if (grpc::Status limit = CheckRunLimits(*scenario, env.limits, "scenario"); !limit.ok()) {
+  if (grpc::Status limit = ApplyRunLimits(&*scenario, env.limits, "scenario"); !limit.ok()) {
     outlet->Close(limit);
     return;
   }

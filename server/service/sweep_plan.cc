@@ -306,7 +306,7 @@ grpc::Status SweepPlan::ValidatePoints(const ServiceLimits& limits, size_t max_v
     }
     const std::string point =
         explicit_.empty() && !single_ ? prefix_ + " point " + std::to_string(i) : where;
-    if (grpc::Status limit = CheckRunLimits(*scenario, limits, point); !limit.ok()) return limit;
+    if (grpc::Status limit = ApplyRunLimits(&*scenario, limits, point); !limit.ok()) return limit;
   }
   return violations.ToStatus();
 }

@@ -226,6 +226,42 @@ TEST_F(ErrorsTest, LimitsAnswerResourceExhaustedNamingTheLimit) {
   ExpectQuotaFailure(Sweep(with_history), "max_message_bytes");
 }
 
+// DP45's steps are known only by taking them: a run that would take more
+// than max_samples_per_call (here 100,000; this one takes 121,857 accepted
+// and 25,147 rejected steps, T / max_step is only 20,000) ends at the limit
+// with RUN_STATUS_STEP_LIMIT naming it instead of running on; Evaluate and a
+// sweep point stop the same way, the same run well within it is untouched.
+TEST_F(ErrorsTest, AnAdaptiveRunStopsAtTheSampleLimit) {
+  v1::Scenario scenario = ScenarioMessage(20);
+  scenario.mutable_model()->set_friction_radius_m(0);
+  v1::SolverOptions* solver = scenario.mutable_solver();
+  solver->set_integrator(v1::INTEGRATOR_DORMAND_PRINCE_45);
+  solver->set_relative_tolerance(1e-13);
+  solver->set_absolute_tolerance(1e-15);
+  v1::SimulateRequest request;
+  *request.mutable_scenario() = scenario;
+  const StreamRecord run = ReadSimulate(server_->sim(), request);
+  ASSERT_TRUE(run.status.ok()) << run.status.error_message();
+  ASSERT_TRUE(run.summary.has_value());
+  EXPECT_EQ(run.summary->status(), v1::RUN_STATUS_STEP_LIMIT) << run.summary->message();
+  EXPECT_NE(run.summary->message().find("100000"), std::string::npos) << run.summary->message();
+  EXPECT_LE(run.SampleCount(), 100'001u);
+  EXPECT_LT(run.summary->stats().final_time_s(), 20.0);
+
+  v1::EvaluateRequest evaluate;
+  *evaluate.add_scenarios() = scenario;
+  v1::EvaluateResponse evaluated;
+  ASSERT_TRUE(Evaluate(evaluate, &evaluated).ok());
+  ASSERT_EQ(evaluated.results_size(), 1);
+  EXPECT_EQ(evaluated.results(0).summary().status(), v1::RUN_STATUS_STEP_LIMIT);
+
+  scenario.mutable_stop()->set_final_time_s(2);  // about 12,000 steps
+  *request.mutable_scenario() = scenario;
+  const StreamRecord short_run = ReadSimulate(server_->sim(), request);
+  ASSERT_TRUE(short_run.summary.has_value());
+  EXPECT_EQ(short_run.summary->status(), v1::RUN_STATUS_OK) << short_run.summary->message();
+}
+
 TEST_F(ErrorsTest, ModelInfoReportsTheLimits) {
   v1::ModelInfo info;
   grpc::ClientContext context;

@@ -7,12 +7,14 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <iterator>
 #include <map>
 #include <thread>
 
 #include "convert/scenario_conversion.h"
 #include "service/job_store.h"
+#include "service/service_limits.h"
 #include "service_test_support.h"
 
 namespace swingplate::testing {
@@ -221,6 +223,57 @@ TEST(ServerProcessTest, StalledReaderDoesNotGrowServerMemory) {
   while (reader->Read(&response)) samples += response.has_batch() ? response.batch().count() : 0;
   EXPECT_TRUE(reader->Finish().ok());
   EXPECT_EQ(samples, 190001u);
+}
+
+// The stated memory bound (service_limits.h, docker/README.md): a worker's
+// run holds at most kRunBytesPerStep bytes per step of its summary series
+// plus kWorkerOverheadBytes, at every max_samples_per_call. Two workers, two
+// concurrent runs at the limit (RK4 and DP45), summary only: the server's
+// peak RSS grows by less than two workers' bound.
+TEST(ServerProcessTest, RunsAtTheSampleLimitStayWithinTheStatedMemoryPerWorker) {
+  constexpr uint64_t kLimit = 2'000'000;
+  TempDir dir;
+  ChildServer child({"--db", dir.File("jobs.sqlite"), "--threads", "2", "--max-samples-per-call",
+                     std::to_string(kLimit)});
+  Stubs stubs(Connect(child.port()));
+  v1::Scenario rk4 = ScenarioMessage(19.99);  // 1,999,000 steps of 1e-5 s
+  rk4.mutable_model()->set_friction_radius_m(0);
+  rk4.mutable_solver()->set_step_s(1e-5);
+  v1::Scenario dp45 = ScenarioMessage(200);  // stops at its budget, the limit
+  dp45.mutable_model()->set_friction_radius_m(0);
+  dp45.mutable_solver()->set_integrator(v1::INTEGRATOR_DORMAND_PRINCE_45);
+  dp45.mutable_solver()->set_max_step_s(1e-4);
+  dp45.mutable_solver()->set_relative_tolerance(1e-13);
+  dp45.mutable_solver()->set_absolute_tolerance(1e-15);
+  {  // warm up allocator and channel
+    v1::EvaluateRequest small;
+    *small.add_scenarios() = ScenarioMessage(1);
+    v1::EvaluateResponse response;
+    grpc::ClientContext context;
+    ASSERT_TRUE(stubs.sim->Evaluate(&context, small, &response).ok());
+  }
+  const uint64_t before = child.PeakResidentBytes();
+  std::vector<v1::RunStatus> statuses(2);
+  std::vector<std::thread> calls;
+  for (int i = 0; i < 2; ++i) {
+    calls.emplace_back([&, i] {
+      v1::EvaluateRequest request;
+      *request.add_scenarios() = i == 0 ? rk4 : dp45;
+      v1::EvaluateResponse response;
+      grpc::ClientContext context;
+      if (stubs.sim->Evaluate(&context, request, &response).ok() && response.results_size() == 1) {
+        statuses[i] = response.results(0).summary().status();
+      }
+    });
+  }
+  for (std::thread& t : calls) t.join();
+  EXPECT_EQ(statuses[0], v1::RUN_STATUS_OK);
+  EXPECT_EQ(statuses[1], v1::RUN_STATUS_STEP_LIMIT);
+  const uint64_t growth = child.PeakResidentBytes() - before;
+  const uint64_t bound = 2 * (service::kRunBytesPerStep * kLimit + service::kWorkerOverheadBytes);
+  EXPECT_LT(growth, bound) << "peak RSS grew by " << growth << " bytes, bound " << bound;
+  std::cout << "peak RSS growth " << growth / 1e6 << " MB for two runs of " << kLimit
+            << " steps (bound " << bound / 1e6 << " MB)\n";
 }
 
 }  // namespace

@@ -163,6 +163,7 @@ int ChildServer::Wait() {
 }
 
 uint64_t ChildServer::ResidentBytes() const { return StatusBytes("VmRSS:"); }
+uint64_t ChildServer::PeakResidentBytes() const { return StatusBytes("VmHWM:"); }
 
 uint64_t ChildServer::VirtualBytes() const { return StatusBytes("VmSize:"); }
 

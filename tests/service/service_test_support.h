@@ -77,6 +77,8 @@ class ChildServer {
   int Wait();
   // Resident set size [bytes] from /proc.
   uint64_t ResidentBytes() const;
+  // Peak resident set size [bytes] from /proc (VmHWM).
+  uint64_t PeakResidentBytes() const;
   // Address space [bytes] from /proc (what RLIMIT_AS limits).
   uint64_t VirtualBytes() const;
 

@@ -66,6 +66,16 @@ def test_unknown_field_in_a_dict_is_rejected_locally(client):
         client.simulate({"model": {"stiffnes": 5e8}})
 
 
+def test_local_errors_quote_caller_text_as_an_excerpt():
+    from swingplate.errors import excerpt
+    assert excerpt('a"b\\c\n') == '"a\\"b\\\\c\\x0a"'  # as the server's Excerpt
+    long_path = "model." + "x" * 100_000
+    with pytest.raises(ValueError) as caught:
+        swingplate.to_scenario(PAPER, **{long_path.replace(".", "__"): 1.0})
+    message = str(caught.value)
+    assert len(message) < 400 and "(100006 bytes)" in message
+
+
 def test_deadline_exceeded():
     # A sweep far longer than the deadline (the server runs ~1000 scenarios/s here).
     with swingplate.LocalServer() as server, swingplate.Client(server.target) as client:

@@ -19,6 +19,8 @@ from typing import Optional, Sequence, Tuple
 
 import grpc
 
+from swingplate.errors import excerpt
+
 # Streams are resumed by the client itself (resume_from_sample, from_index).
 _UNARY_METHODS = (
     ("swingplate.v1.SimulationService", "Evaluate"),
@@ -129,7 +131,7 @@ def make_channel(
     options: Sequence[Tuple[str, object]] = (),
 ) -> grpc.Channel:
     if load_balancing not in ("round_robin", "pick_first"):
-        raise ValueError(f"load_balancing must be 'round_robin' or 'pick_first', not {load_balancing!r}")
+        raise ValueError(f"load_balancing must be 'round_robin' or 'pick_first', not {excerpt(load_balancing)}")
     opts = [
         ("grpc.service_config", service_config(load_balancing, max_attempts)),
         ("grpc.enable_retries", 1),

@@ -15,6 +15,18 @@ import grpc
 from swingplate._rpc import error_details_pb2, status_pb2
 
 _DETAILS_KEY = "grpc-status-details-bin"
+EXCERPT_BYTES = 64
+
+
+def excerpt(text: object, max_bytes: int = EXCERPT_BYTES) -> str:
+    """How caller-supplied text appears in an error message (as the server's
+    Excerpt does): quoted, bytes outside printable ASCII as \\xNN, cut after
+    max_bytes bytes with the cut marked ('"abc"... (1048576 bytes)')."""
+    data = text if isinstance(text, bytes) else str(text).encode("utf-8", "surrogateescape")
+    shown = "".join(chr(b) if 0x20 <= b < 0x7F and b not in (0x22, 0x5C) else
+                    ("\\" + chr(b) if b in (0x22, 0x5C) else f"\\x{b:02x}") for b in data[:max_bytes])
+    cut = f"... ({len(data)} bytes)" if len(data) > max_bytes else ""
+    return f'"{shown}"{cut}'
 
 
 class FieldViolation(NamedTuple):

@@ -17,6 +17,7 @@ from typing import Any, Mapping, Union
 from google.protobuf import json_format
 from google.protobuf.message import Message
 
+from swingplate.errors import excerpt
 from swingplate.v1 import scenario_pb2
 
 ScenarioLike = Union[scenario_pb2.Scenario, Mapping[str, Any], str]
@@ -70,14 +71,14 @@ def set_field(message: Message, path_or_alias: str, value: Any) -> None:
     target = message
     for part in parents:
         if part not in target.DESCRIPTOR.fields_by_name:
-            raise ValueError(f"{path}: {target.DESCRIPTOR.full_name} has no field {part!r}")
+            raise ValueError(f"{excerpt(path)}: {target.DESCRIPTOR.full_name} has no field {excerpt(part)}")
         target = getattr(target, part)
     field = target.DESCRIPTOR.fields_by_name.get(name)
     if field is None:
-        raise ValueError(f"{path}: {target.DESCRIPTOR.full_name} has no field {name!r}")
+        raise ValueError(f"{excerpt(path)}: {target.DESCRIPTOR.full_name} has no field {excerpt(name)}")
     if field.type in (field.TYPE_UINT32, field.TYPE_UINT64, field.TYPE_INT32, field.TYPE_INT64):
         if float(value) != int(value):
-            raise ValueError(f"{path}: must be a whole number, not {value!r}")
+            raise ValueError(f"{path}: must be a whole number, not {excerpt(value)}")
         value = int(value)
     elif field.type in (field.TYPE_DOUBLE, field.TYPE_FLOAT):
         value = float(value)
@@ -91,14 +92,14 @@ def get_field(message: Message, path: str) -> Any:
     parts = iter(path.split("."))
     for part in parts:
         if not isinstance(value, Message) or part not in value.DESCRIPTOR.fields_by_name:
-            raise KeyError(f"{path}: no field {part!r}")
+            raise KeyError(f"{excerpt(path)}: no field {excerpt(part)}")
         field = value.DESCRIPTOR.fields_by_name[part]
         value = getattr(value, part)
         if field.label == field.LABEL_REPEATED and field.message_type is not None:
             key = next(parts, None)
             matches = [item for item in value if getattr(item, "channel", None) == key]
             if not matches:
-                raise KeyError(f"{path}: no {part} entry for channel {key!r}")
+                raise KeyError(f"{excerpt(path)}: no {part} entry for channel {excerpt(key)}")
             value = matches[0]
     return value
 

@@ -28,7 +28,7 @@ from typing import Any, Callable, Iterable, Iterator, List, Mapping, NamedTuple,
 import grpc
 import numpy as np
 
-from swingplate.errors import ProtocolError, SwingplateError, from_rpc_error
+from swingplate.errors import ProtocolError, SwingplateError, excerpt, from_rpc_error
 from swingplate.history import point_history
 from swingplate.scenarios import canonical_path, summary_value, to_message, to_scenario
 from swingplate.v1 import scenario_pb2, service_pb2
@@ -94,7 +94,7 @@ def build_spec(spec: Any = None, *, base: Any = None, axes: Optional[AxesLike] =
 def _axis_size(axis: service_pb2.Axis) -> int:
     kind = axis.WhichOneof("values")
     if kind is None:
-        raise ValueError(f"sweep axis {axis.field!r} has no values")
+        raise ValueError(f"sweep axis {excerpt(axis.field)} has no values")
     return len(axis.list.values) if kind == "list" else getattr(axis, kind).count
 
 

@@ -78,6 +78,16 @@ endif()
 if(SWINGPLATE_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+# The Python tests, benchmarks and client stubs run under Debian's interpreter
+# (its python3-* packages: grpcio, pytest, pandas, selenium); another python3
+# first on PATH lacks them. -DPython3_EXECUTABLE=... picks another.
+if(NOT SWINGPLATE_SOLVER_ONLY OR SWINGPLATE_BUILD_TESTS)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+endif()
+
 if(SWINGPLATE_BUILD_TESTS)
   find_package(GTest REQUIRED)
   enable_testing()
@@ -87,3 +97,5 @@ if(SWINGPLATE_BUILD_BENCHMARKS)
   find_package(benchmark CONFIG REQUIRED)
   add_subdirectory(bench)
 endif()
+
+include(cmake/SwingplateInstall.cmake)

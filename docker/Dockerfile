@@ -6,8 +6,9 @@
 #
 #   docker build -f docker/Dockerfile -t swingplate:0.1.0 .     (from the repository root)
 #
-# The build stage builds the project exactly as CI does: the project's own
-# scripts/setup.sh (apt-get) and scripts/build.sh (CMake, Release, -j2), so
+# The build stage builds the project as CI does: the project's own
+# scripts/setup.sh (apt-get) and scripts/build.sh (CMake, Release, -j2; here
+# without tests and benchmarks), then `cmake --install` of the programs, so
 # the image cannot drift from the tested build. tests/deploy checks this.
 
 # ---------------------------------------------------------------------------
@@ -26,11 +27,14 @@ COPY . .
 # Out of the source tree, so a stray build/ folder in the context can never
 # be picked up.
 ENV BUILD_DIR=/build
-RUN --mount=type=cache,target=/root/.cache/ccache bash scripts/build.sh -DSWINGPLATE_ARCH=${SWINGPLATE_ARCH}
+RUN --mount=type=cache,target=/root/.cache/ccache bash scripts/build.sh -DSWINGPLATE_ARCH=${SWINGPLATE_ARCH} -DSWINGPLATE_BUILD_TESTS=OFF -DSWINGPLATE_BUILD_BENCHMARKS=OFF
+# The programs as CMake installs them (component "programs": the server, the
+# CLI, the gateway, swingplate-solve, swingplate-reproduce and its plot script).
+RUN cmake --install /build --prefix /opt/swingplate --component programs
 
 # ---------------------------------------------------------------------------
 FROM debian:bookworm AS runtime
-# Exactly the packages that own the shared libraries the three binaries load
+# Exactly the packages that own the shared libraries the installed programs load
 # (ldd + dpkg -S; tests/deploy/test_dockerfile.py keeps this list honest),
 # plus ca-certificates for the client's --tls with system roots.
 RUN apt-get update \
@@ -44,9 +48,8 @@ RUN groupadd --system --gid 10001 swingplate \
       --shell /usr/sbin/nologin swingplate \
  && mkdir -p /var/lib/swingplate \
  && chown 10001:10001 /var/lib/swingplate
-COPY --from=build /build/server/tools/server/swingplate-server /usr/local/bin/swingplate-server
-COPY --from=build /build/client/cpp/swingplate /usr/local/bin/swingplate
-COPY --from=build /build/client/dashboard/swingplate-dashboard /usr/local/bin/swingplate-dashboard
+COPY --from=build /opt/swingplate/bin/ /usr/local/bin/
+COPY --from=build /opt/swingplate/share/swingplate/ /usr/local/share/swingplate/
 COPY --chmod=0755 docker/entrypoint.sh /usr/local/bin/swingplate-entrypoint
 COPY --chmod=0755 docker/figure4-sweep.sh /usr/local/bin/swingplate-figure4
 

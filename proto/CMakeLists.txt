@@ -15,12 +15,15 @@ set(SWINGPLATE_PROTOS
 set(SWINGPLATE_GRPC_PROTOS swingplate/v1/service.proto)
 
 set(GEN_SRCS)
+set(GRPC_GEN_SRCS)
 foreach(rel ${SWINGPLATE_PROTOS})
   string(REGEX REPLACE "\\.proto$" "" stem ${rel})
   set(outs ${GEN_DIR}/${stem}.pb.cc ${GEN_DIR}/${stem}.pb.h)
   set(grpc_args)
+  list(APPEND GEN_SRCS ${GEN_DIR}/${stem}.pb.cc)
   if(rel IN_LIST SWINGPLATE_GRPC_PROTOS)
     list(APPEND outs ${GEN_DIR}/${stem}.grpc.pb.cc ${GEN_DIR}/${stem}.grpc.pb.h)
+    list(APPEND GRPC_GEN_SRCS ${GEN_DIR}/${stem}.grpc.pb.cc)
     set(grpc_args --grpc_out=${GEN_DIR} --plugin=protoc-gen-grpc=$<TARGET_FILE:gRPC::grpc_cpp_plugin>)
   endif()
   add_custom_command(
@@ -29,17 +32,17 @@ foreach(rel ${SWINGPLATE_PROTOS})
     DEPENDS ${PROTO_ROOT}/${rel} protobuf::protoc gRPC::grpc_cpp_plugin
     COMMENT "protoc ${rel}"
     VERBATIM)
-  foreach(o ${outs})
-    if(o MATCHES "\\.cc$")
-      list(APPEND GEN_SRCS ${o})
-    endif()
-  endforeach()
 endforeach()
 
-# Messages only (protobuf, no gRPC): used by the local tools and the converter.
+# Messages only (protobuf, no gRPC): the converter and the local tools
+# (swingplate-solve) link this alone.
 add_library(swingplate_proto STATIC ${GEN_SRCS})
 target_include_directories(swingplate_proto SYSTEM PUBLIC ${GEN_DIR})
-target_link_libraries(swingplate_proto PUBLIC protobuf::libprotobuf gRPC::grpc++)
+target_link_libraries(swingplate_proto PUBLIC protobuf::libprotobuf)
+
+# The gRPC service stubs (service.grpc.pb.h): the server, the CLI, the gateway.
+add_library(swingplate_grpc_stubs STATIC ${GRPC_GEN_SRCS})
+target_link_libraries(swingplate_grpc_stubs PUBLIC swingplate_proto gRPC::grpc++)
 
 # grpc.health.v1 and grpc.reflection.v1 / v1alpha from grpc-proto. The server
 # serves these from generated code (service/health_service.h,

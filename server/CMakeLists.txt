@@ -1,6 +1,4 @@
 add_subdirectory(solver)
 foreach(part reproduction convert service tools)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
+  add_subdirectory(${part})
 endforeach()

@@ -7,7 +7,7 @@ if(NOT package_dir OR NOT TARGET swingplate-server)
 endif()
 add_custom_target(bench_python_client
   COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${package_dir}/src PYTHONDONTWRITEBYTECODE=1
-          /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python_client_bench.py --server $<TARGET_FILE:swingplate-server>
+          ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python_client_bench.py --server $<TARGET_FILE:swingplate-server>
   DEPENDS swingplate_python swingplate-server
   USES_TERMINAL
   COMMENT "Python client benchmark")

@@ -6,7 +6,7 @@ if(NOT TARGET swingplate-server OR NOT TARGET swingplate)
 endif()
 add_custom_target(bench_deploy_sweep_throughput
   COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1
-          /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_throughput.py
+          ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_throughput.py
           --server $<TARGET_FILE:swingplate-server> --client $<TARGET_FILE:swingplate>
   DEPENDS swingplate-server swingplate
   USES_TERMINAL

@@ -10,7 +10,7 @@
 # shared with client/dashboard.
 add_library(swingplate_connection STATIC bearer_token.cc channel_factory.cc rpc_error.cc)
 target_include_directories(swingplate_connection PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(swingplate_connection PUBLIC swingplate_proto swingplate_text gRPC::grpc++)
+target_link_libraries(swingplate_connection PUBLIC swingplate_grpc_stubs swingplate_text gRPC::grpc++)
 target_compile_options(swingplate_connection PRIVATE ${SWINGPLATE_WARNINGS})
 
 add_library(swingplate_cli STATIC
@@ -32,7 +32,7 @@ add_library(swingplate_cli STATIC
   health_command.cc
 )
 target_include_directories(swingplate_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(swingplate_cli PUBLIC swingplate_connection swingplate_proto swingplate_health_proto swingplate_paper gRPC::grpc++
+target_link_libraries(swingplate_cli PUBLIC swingplate_connection swingplate_grpc_stubs swingplate_health_proto swingplate_paper gRPC::grpc++
                       Threads::Threads)
 target_compile_options(swingplate_cli PRIVATE ${SWINGPLATE_WARNINGS})
 

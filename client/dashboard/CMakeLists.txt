@@ -57,7 +57,7 @@ add_library(swingplate_dashboard STATIC
   sse.cc
 )
 target_include_directories(swingplate_dashboard PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(swingplate_dashboard PUBLIC swingplate_connection swingplate_proto swingplate_text
+target_link_libraries(swingplate_dashboard PUBLIC swingplate_connection swingplate_grpc_stubs swingplate_text
                       gRPC::grpc++ PkgConfig::HTTPLIB Threads::Threads)
 target_compile_options(swingplate_dashboard PRIVATE ${SWINGPLATE_WARNINGS})
 

@@ -43,7 +43,7 @@ add_library(swingplate_service STATIC
 )
 target_include_directories(swingplate_service PUBLIC ${PROJECT_SOURCE_DIR}/server)
 target_link_libraries(swingplate_service
-  PUBLIC swingplate_request_plan swingplate_convert swingplate_solver swingplate_proto
+  PUBLIC swingplate_request_plan swingplate_convert swingplate_solver swingplate_grpc_stubs
          swingplate_health_proto
          swingplate_reflection_proto swingplate_text swingplate_sync gRPC::grpc++ Threads::Threads
   PRIVATE swingplate_api_descriptor_set SQLite::SQLite3)

@@ -14,7 +14,8 @@ add_library(swingplate_solver STATIC
   simulation.cc
   work_bound.cc
 )
-target_include_directories(swingplate_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(swingplate_solver PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>
+                                                $<INSTALL_INTERFACE:include/swingplate>)
 target_link_libraries(swingplate_solver PUBLIC Eigen3::Eigen swingplate_status PRIVATE swingplate_text)
 # errno is never read: let sqrt/sin/cos compile without their errno paths.
 target_compile_options(swingplate_solver PRIVATE ${SWINGPLATE_WARNINGS} -fno-math-errno)

@@ -17,6 +17,6 @@ if(TARGET swingplate-reproduce)
 endif()
 foreach(suite run_and_sweep jobs errors reproduce tls auth)
   add_test(NAME client.${suite}
-           COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_${suite}.py)
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_${suite}.py)
   set_tests_properties(client.${suite} PROPERTIES ENVIRONMENT "${env}" TIMEOUT 180)
 endforeach()

@@ -16,7 +16,7 @@ gtest_discover_tests(convert_test TEST_PREFIX "convert." DISCOVERY_TIMEOUT 30)
 if(TARGET swingplate-solve)
   foreach(mode summary flags_override history invalid run_status)
     add_test(NAME convert.solve_cli.${mode}
-             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/solve_cli_test.py
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/solve_cli_test.py
                      $<TARGET_FILE:swingplate-solve> ${mode} ${CMAKE_CURRENT_BINARY_DIR}/solve_cli_${mode})
     set_tests_properties(convert.solve_cli.${mode} PROPERTIES TIMEOUT 60)
   endforeach()

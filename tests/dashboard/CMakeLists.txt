@@ -1,4 +1,4 @@
-# The browser dashboard (client/dashboard), pytest under /usr/bin/python3
+# The browser dashboard (client/dashboard), pytest under Debian's Python (Python3_EXECUTABLE, /usr/bin/python3)
 # against a real swingplate-server and a real swingplate-dashboard gateway:
 #   dashboard.gateway  the HTTP API over raw sockets: SSE framing, the
 #                      decimation rule, a slow browser's bounded memory, a
@@ -17,6 +17,6 @@ set(env
   SWINGPLATE_DASHBOARD=$<TARGET_FILE:swingplate-dashboard>)
 foreach(suite gateway browser)
   add_test(NAME dashboard.${suite}
-           COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py)
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py)
   set_tests_properties(dashboard.${suite} PROPERTIES ENVIRONMENT "${env}" TIMEOUT 300)
 endforeach()

@@ -1,4 +1,4 @@
-# Deployment tests (no container engine needed), pytest under /usr/bin/python3:
+# Deployment tests (no container engine needed), pytest under Debian's Python (Python3_EXECUTABLE, /usr/bin/python3):
 #   deploy.dockerfile  docker/Dockerfile: build steps = the project's setup and
 #                      build commands; runtime packages = the libraries the
 #                      built binaries load (ldd, dpkg); user, volume, health, drain
@@ -12,7 +12,8 @@
 # Tests that need a binary skip (with the reason) when it is not built.
 set(env
   PYTHONDONTWRITEBYTECODE=1
-  SWINGPLATE_SOURCE_DIR=${PROJECT_SOURCE_DIR})
+  SWINGPLATE_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+  SWINGPLATE_BUILD_DIR=${CMAKE_BINARY_DIR})
 if(TARGET swingplate-server)
   list(APPEND env SWINGPLATE_SERVER=$<TARGET_FILE:swingplate-server>)
 endif()
@@ -24,6 +25,6 @@ if(TARGET swingplate-dashboard)
 endif()
 foreach(suite dockerfile manifests entrypoint scale_out)
   add_test(NAME deploy.${suite}
-           COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider -rs ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py)
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider -rs ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py)
   set_tests_properties(deploy.${suite} PROPERTIES ENVIRONMENT "${env}" TIMEOUT 120)
 endforeach()

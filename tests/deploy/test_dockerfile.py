@@ -1,8 +1,10 @@
 """docker/Dockerfile, checked without a container engine:
 - the build stage runs exactly the project's own setup and build commands
-  (those of scripts/test.sh, i.e. CI), with only -DSWINGPLATE_ARCH added;
-- the runtime stage installs only runtime packages, and those provide every
-  shared library the built binaries load (ldd, dpkg -L), and nothing unneeded;
+  (those of scripts/test.sh, i.e. CI), with only -DSWINGPLATE_ARCH and tests
+  and benchmarks off added, then `cmake --install` of the programs;
+- the runtime stage copies exactly that install; `cmake --install` of this
+  build installs the expected programs, and the runtime packages provide
+  every shared library they load (ldd, dpkg -L), and nothing unneeded;
 - non-root user, volume for the job database, EXPOSE, HEALTHCHECK with the
   CLI's health command, STOPSIGNAL, a drain that fits docker stop's timeout;
 - every file it copies exists and is not excluded from the build context.
@@ -21,8 +23,12 @@ from dockerfile_model import apt_install_packages
 
 # Packages in the runtime stage that provide no shared library, and why.
 NON_LIBRARY_PACKAGES = {"ca-certificates": "root certificates for the client's --tls"}
-# What the image runs: the server, the command line, the dashboard gateway.
-BINARIES = ("swingplate-server", "swingplate", "swingplate-dashboard")
+# What the image holds: the server, the command line, the dashboard gateway,
+# the local solve and reproduce tools (cmake --install, component programs).
+BINARIES = ("swingplate-server", "swingplate", "swingplate-dashboard", "swingplate-solve",
+            "swingplate-reproduce")
+INSTALL_PREFIX = "/opt/swingplate"
+BUILD_OPTIONS = "-DSWINGPLATE_BUILD_TESTS=OFF -DSWINGPLATE_BUILD_BENCHMARKS=OFF"
 DOCKER_STOP_TIMEOUT_S = 10  # docker stop / compose default before SIGKILL
 ARCH_ARG = "-DSWINGPLATE_ARCH=${SWINGPLATE_ARCH}"
 
@@ -43,22 +49,15 @@ def setup_packages():
     return set(m.group(1).split())
 
 
-def executable_dir(name):
-    """The source folder whose CMakeLists.txt defines add_executable(name ...)."""
-    pattern = re.compile(r"add_executable\(\s*" + re.escape(name) + r"\s")
-    found = [p.parent for p in REPO.glob("**/CMakeLists.txt")
-             if "build" not in p.relative_to(REPO).parts[0] and pattern.search(p.read_text())]
-    assert len(found) == 1, f"add_executable({name}) defined in {found}"
-    return found[0].relative_to(REPO).as_posix()
-
-
 def test_build_stage_runs_exactly_the_project_setup_and_build(build_stage):
     assert build_stage.base == "debian:bookworm"
     runs = build_stage.all("RUN")
     commands = [r.rest for r in runs]
     setup, build = ci_commands()
-    assert commands == [setup, f"{build} {ARCH_ARG}"], (
-        f"the build stage must run exactly {setup!r} and {build!r} (+ {ARCH_ARG}), not {commands}")
+    build_dir = build_stage.env().get("BUILD_DIR")
+    install = f"cmake --install {build_dir} --prefix {INSTALL_PREFIX} --component programs"
+    expected = [setup, f"{build} {ARCH_ARG} {BUILD_OPTIONS}", install]
+    assert commands == expected, f"the build stage must run exactly {expected}, not {commands}"
     for r in runs:  # only a cache mount for ccache is allowed on top
         assert set(r.flags) <= {"mount"} and (not r.flags or r.flags["mount"].startswith("type=cache,")), r.text
     # The ARG is the portable baseline by default, and the top-level CMakeLists knows it.
@@ -117,15 +116,29 @@ def runtime_copies(stage):
     return copies
 
 
-def test_runtime_stage_gets_the_binaries_from_the_build_dir(build_stage, runtime_stage):
-    build_dir = build_stage.env().get("BUILD_DIR", "/src/build")
+def test_runtime_stage_copies_the_install(runtime_stage):
     copies = runtime_copies(runtime_stage)
-    for binary in BINARIES:
-        destination = f"/usr/local/bin/{binary}"
-        assert destination in copies, f"{binary} is not copied to {destination}"
-        expected = f"{build_dir}/{executable_dir(binary)}/{binary}"
-        assert copies[destination] == expected, f"{binary}: copied from {copies[destination]}, built at {expected}"
-    assert len(copies) == len(BINARIES), f"only the binaries come from the build stage: {copies}"
+    assert copies == {"/usr/local/bin/": f"{INSTALL_PREFIX}/bin/",
+                      "/usr/local/share/swingplate/": f"{INSTALL_PREFIX}/share/swingplate/"}, copies
+
+
+@pytest.fixture(scope="session")
+def installed_programs(tmp_path_factory):
+    """The programs `cmake --install` puts into the image, from this build."""
+    build_dir = os.environ.get("SWINGPLATE_BUILD_DIR", "")
+    if not build_dir or not (Path(build_dir) / "cmake_install.cmake").exists():
+        pytest.skip(f"no CMake build tree ($SWINGPLATE_BUILD_DIR={build_dir!r})")
+    prefix = tmp_path_factory.mktemp("install")
+    subprocess.run(["cmake", "--install", build_dir, "--prefix", str(prefix), "--component", "programs"],
+                   check=True, capture_output=True)
+    return prefix
+
+
+def test_the_install_holds_the_programs_and_the_plot_script(installed_programs):
+    installed = sorted(p.name for p in (installed_programs / "bin").iterdir())
+    assert installed == sorted(BINARIES), installed
+    assert (installed_programs / "share" / "swingplate" / "plot_figure4.py").exists()
+    assert not (installed_programs / "lib").exists(), "the programs component installs no libraries"
 
 
 def test_runtime_stage_runs_as_a_non_root_user_with_a_database_volume(runtime_stage):
@@ -228,8 +241,7 @@ def package_files(package):
     return {os.path.realpath(p) for p in result.stdout.splitlines() if p.startswith("/")}
 
 
-def test_runtime_packages_provide_every_library_the_binaries_load(runtime_stage, server_binary, cli_binary,
-                                                                  dashboard_binary):
+def test_runtime_packages_provide_every_library_the_binaries_load(runtime_stage, installed_programs):
     release = Path("/etc/debian_version").read_text().strip()
     if not release.startswith("12"):
         pytest.skip(f"this machine runs Debian {release}; the image is Debian 12 (package names differ)")
@@ -242,7 +254,7 @@ def test_runtime_packages_provide_every_library_the_binaries_load(runtime_stage,
             pytest.fail(f"runtime package {p} is not installed here, so the binaries built here do not use it")
         files[p] = listed or set()
     used = set()
-    for binary in (server_binary, cli_binary, dashboard_binary):
+    for binary in sorted(str(p) for p in (installed_programs / "bin").iterdir()):
         for soname, path in ldd_libraries(binary).items():
             real = os.path.realpath(path)
             owners = [p for p, f in files.items() if real in f]

@@ -22,6 +22,6 @@ if(TARGET swingplate-solve)
 endif()
 foreach(suite calls errors streams sweeps jobs round_robin cpp_equality examples packaging local_server auth)
   add_test(NAME python.${suite}
-           COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py)
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py)
   set_tests_properties(python.${suite} PROPERTIES ENVIRONMENT "${env}" TIMEOUT 180)
 endforeach()

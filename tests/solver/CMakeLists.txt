@@ -23,6 +23,6 @@ target_compile_options(solver_allocation_test PRIVATE ${SWINGPLATE_WARNINGS})
 gtest_discover_tests(solver_allocation_test DISCOVERY_TIMEOUT 60)
 
 # The reproduce tool end to end (paper figures within docs/model.md's agreement).
-add_test(NAME reproduce_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_tool_test.py
+add_test(NAME reproduce_tool COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_tool_test.py
          $<TARGET_FILE:swingplate-reproduce>)
 set_tests_properties(reproduce_tool PROPERTIES TIMEOUT 300)

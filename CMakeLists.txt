@@ -68,6 +68,8 @@ else()
   find_package(Protobuf REQUIRED)            # CMake's FindProtobuf (Debian ships no config)
   find_package(gRPC CONFIG REQUIRED)         # /usr/lib/x86_64-linux-gnu/cmake/grpc
   find_package(SQLite3 REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(LIBPQ REQUIRED IMPORTED_TARGET libpq)  # Debian's libpq-dev
   find_package(CLI11 CONFIG REQUIRED)
   add_subdirectory(proto)
   add_subdirectory(common)

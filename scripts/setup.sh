@@ -9,6 +9,7 @@ PACKAGES=(
   build-essential cmake ninja-build ccache pkg-config git
   clang-14 libclang-rt-14-dev
   libeigen3-dev libcli11-dev libsqlite3-dev sqlite3
+  postgresql-15 libpq-dev
   libgrpc++-dev protobuf-compiler-grpc protobuf-compiler libprotobuf-dev grpc-proto
   libcpp-httplib-dev
   libgtest-dev libgmock-dev libbenchmark-dev

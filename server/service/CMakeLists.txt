@@ -13,13 +13,14 @@ target_link_libraries(swingplate_request_plan
 target_compile_options(swingplate_request_plan PRIVATE ${SWINGPLATE_WARNINGS})
 
 # The gRPC service layer: handlers, worker pool, streaming, sweeps, jobs and
-# their SQLite store. Depends on the converter (proto <-> solver) and the solver.
+# their stores (SQLite, PostgreSQL). Depends on the converter (proto <-> solver) and the solver.
 add_library(swingplate_service STATIC
   authenticator.cc
   call_guard.cc
   call_log.cc
   column_batch.cc
   cpu_budget.cc
+  db_target.cc
   evaluate_call.cc
   evaluate_cost.cc
   file_lock.cc
@@ -27,9 +28,11 @@ add_library(swingplate_service STATIC
   history_layout.cc
   job_cost.cc
   job_manager.cc
+  job_rows.cc
   job_service.cc
   parse_failure_interceptor.cc
   point_runner.cc
+  postgres_job_store.cc
   reflection_service.cc
   scenario_run.cc
   server.cc
@@ -46,7 +49,7 @@ target_link_libraries(swingplate_service
   PUBLIC swingplate_request_plan swingplate_convert swingplate_solver swingplate_proto
          swingplate_health_proto
          swingplate_reflection_proto swingplate_text swingplate_sync gRPC::grpc++ Threads::Threads
-  PRIVATE swingplate_api_descriptor_set SQLite::SQLite3)
+  PRIVATE swingplate_api_descriptor_set SQLite::SQLite3 PkgConfig::LIBPQ)
 target_compile_options(swingplate_service PRIVATE ${SWINGPLATE_WARNINGS})
 # Axis values must not depend on -march (FMA) or the compiler's contraction.
 set_source_files_properties(axis_spacing.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

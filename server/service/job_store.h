@@ -2,7 +2,8 @@
 // client's connection and the server process. The job manager writes every
 // finished point as it finishes (one transaction each), so a crash loses no
 // finished point, and reads what is stored to resume unfinished jobs.
-// SqliteJobStore (sqlite_job_store.h) is the implementation.
+// SqliteJobStore (sqlite_job_store.h: one file, one server) and
+// PostgresJobStore (postgres_job_store.h: a database server) implement it.
 //
 // Each result has two numbers: its point index in the job's plan and its
 // arrival index (0, 1, 2, ... in the order the results were stored; WatchJob
@@ -62,6 +63,11 @@ inline bool IsTerminal(v1::JobState state) {
 class JobStore {
  public:
   virtual ~JobStore() = default;
+
+  // False while the store's database cannot be reached (a PostgreSQL server
+  // away; calls answer UNAVAILABLE meanwhile): the job service reports
+  // NOT_SERVING.
+  virtual bool reachable() const { return true; }
 
   // Inserts `job` unless a job with the same owner and request_id exists.
   // Returns the stored job and whether this call created it.

@@ -7,11 +7,14 @@
 
 #include "service/authenticator.h"
 #include "service/call_log.h"
+#include "service/db_target.h"
 #include "service/health_service.h"
 #include "service/job_service.h"
 #include "service/parse_failure_interceptor.h"
+#include "service/postgres_job_store.h"
 #include "service/reflection_service.h"
 #include "service/simulation_service.h"
+#include "service/sqlite_job_store.h"
 #include "service/stream_slots.h"
 #include "text/pem.h"
 
@@ -61,6 +64,28 @@ Result<std::shared_ptr<grpc::ServerCredentials>> Credentials(const ServerOptions
   return grpc::SslServerCredentials(ssl);
 }
 
+Result<std::unique_ptr<JobStore>> OpenJobStore(const DbTarget& db,
+                                               const std::string& password_file) {
+  if (db.kind == DbTarget::Kind::kSqlite) {
+    if (!password_file.empty()) {
+      return Status::InvalidArgument("db_password_file", "is for a postgresql:// --db only");
+    }
+    Result<std::unique_ptr<SqliteJobStore>> sqlite = SqliteJobStore::Open(db.location);
+    if (!sqlite.ok()) return sqlite.status();
+    return std::unique_ptr<JobStore>(std::move(sqlite).value());
+  }
+  PostgresJobStore::Options options;
+  options.uri = db.location;
+  if (!password_file.empty()) {
+    Result<std::string> password = ReadFile(password_file, "db_password_file");
+    if (!password.ok()) return password.status();
+    options.password = password->substr(0, password->find_first_of("\r\n"));
+  }
+  Result<std::unique_ptr<PostgresJobStore>> pg = PostgresJobStore::Open(std::move(options));
+  if (!pg.ok()) return pg.status();
+  return std::unique_ptr<JobStore>(std::move(pg).value());
+}
+
 // For the "listening" log line.
 std::string AuthMode(const ServerOptions& options) {
   std::string mode;
@@ -89,7 +114,9 @@ Result<std::unique_ptr<SwingplateServer>> SwingplateServer::Start(const ServerOp
 
   std::unique_ptr<SwingplateServer> s(new SwingplateServer());
   s->auth_ = std::move(auth).value();
-  Result<std::unique_ptr<SqliteJobStore>> store = SqliteJobStore::Open(options.db_path);
+  Result<DbTarget> db = ParseDbTarget(options.db_path);
+  if (!db.ok()) return db.status();
+  Result<std::unique_ptr<JobStore>> store = OpenJobStore(*db, options.db_password_file);
   if (!store.ok()) return store.status();
   s->store_ = std::move(store).value();
   s->pool_ = std::make_unique<WorkerPool>(options.threads);
@@ -159,11 +186,12 @@ Result<std::unique_ptr<SwingplateServer>> SwingplateServer::Start(const ServerOp
     Log(LogLevel::kError, "jobs not resumed", {{"error", resumed.message()}});
   }
   s->health_->SetAllServing(true);
+  if (!s->store_->reachable()) s->health_->SetServing(kJobServiceName, false);
   Log(LogLevel::kInfo, "listening",
       {{"address", options.listen},
        {"port", std::to_string(s->port_)},
        {"threads", std::to_string(s->pool_->size())},
-       {"db", options.db_path},
+       {"db", db->shown},
        {"tls", options.tls_cert_file.empty() ? "off" : "on"},
        {"auth", AuthMode(options)}});
   return s;

@@ -1,5 +1,5 @@
 // SwingplateServer: the whole gRPC server wired together: worker pool, job
-// store (SQLite file) and job manager, SimulationService and JobService,
+// store (a SQLite file or a PostgreSQL database) and job manager, SimulationService and JobService,
 // grpc.health.v1 (service/health_service.h: "" and one name per service),
 // server reflection v1 and v1alpha (service/reflection_service.h), optional TLS,
 // authentication (service/authenticator.h). The binary's
@@ -27,8 +27,8 @@
 #include <vector>
 
 #include "service/job_manager.h"
+#include "service/job_store.h"
 #include "service/service_environment.h"
-#include "service/sqlite_job_store.h"
 #include "service/worker_pool.h"
 #include "status/status.h"
 
@@ -37,7 +37,11 @@ namespace swingplate::service {
 struct ServerOptions {
   std::string listen = "127.0.0.1:50051";  // host:port; port 0 picks a free port
   unsigned threads = 0;                    // workers; 0 = the CPUs this process may use
+  // The job store (db_target.h): a SQLite file (PATH or sqlite:PATH) or a
+  // PostgreSQL URI (postgresql://...); db_password_file, if set, holds the
+  // PostgreSQL password (first line), instead of the URI or PGPASSFILE.
   std::string db_path = "swingplate-jobs.sqlite";
+  std::string db_password_file;
   ServiceLimits limits;
   JobRetention job_retention;
   std::string tls_cert_file;  // PEM; both or neither
@@ -93,7 +97,7 @@ class SwingplateServer {
   SwingplateServer() = default;
 
   std::unique_ptr<Authenticator> auth_;
-  std::unique_ptr<SqliteJobStore> store_;
+  std::unique_ptr<JobStore> store_;
   std::unique_ptr<WorkerPool> pool_;
   std::unique_ptr<WorkerPool> control_;
   std::unique_ptr<WorkerPool> writer_;

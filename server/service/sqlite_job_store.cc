@@ -2,13 +2,12 @@
 
 #include <sqlite3.h>
 
-#include <algorithm>
-#include <charconv>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "service/call_log.h"
+#include "service/job_rows.h"
 
 namespace swingplate::service {
 namespace {
@@ -131,26 +130,10 @@ class Transaction {
   bool committed_ = false;
 };
 
-// A stored message that does not parse: DATA_LOSS for its own job only
-// (every query reads one job's rows, and listings replace the record).
-Status Damaged(std::string_view what, const std::string& job_id) {
-  return Status::DataLoss("job database: the stored " + std::string(what) + " of job " + job_id +
-                          " is damaged (it does not parse); other jobs are not affected");
-}
-
 // Rows of (job_id, job, request, owner) from column `first` on.
 Result<StoredJob> ParseJob(const Statement& row, int first) {
-  StoredJob out;
-  out.owner = row.Text(first + 3);
-  if (!out.job.ParseFromString(row.Blob(first + 1))) return Damaged("record", row.Text(first));
-  if (!out.request.ParseFromString(row.Blob(first + 2))) {
-    return Damaged("request", row.Text(first));
-  }
-  return out;
-}
-
-Status DamagedResult(std::string_view job_id, int64_t point_index) {
-  return Damaged("result of point " + std::to_string(point_index), std::string(job_id));
+  return ParseStoredJob(row.Text(first), row.Blob(first + 1), row.Blob(first + 2),
+                        row.Text(first + 3));
 }
 
 // PRAGMA quick_check: "ok", or the first problem found (an error of the
@@ -418,14 +401,9 @@ Result<std::vector<uint64_t>> SqliteJobStore::StoredPointIndices(std::string_vie
 Result<JobPage> SqliteJobStore::ListJobs(v1::JobState state, size_t page_size,
                                          std::string_view page_token,
                                          std::optional<std::string_view> owner) {
-  int64_t after = 0;
-  if (!page_token.empty()) {
-    auto [ptr, ec] =
-        std::from_chars(page_token.data(), page_token.data() + page_token.size(), after);
-    if (ec != std::errc() || ptr != page_token.data() + page_token.size() || after < 0) {
-      return Status::InvalidArgument("page_token", "is not a token returned by ListJobs");
-    }
-  }
+  Result<int64_t> token = ParsePageToken(page_token);
+  if (!token.ok()) return token.status();
+  const int64_t after = *token;
   MutexLock lock(&mu_);
   Statement q(db_,
               "SELECT seq, job_id, job, request, owner, request_id, state FROM jobs "
@@ -447,15 +425,8 @@ Result<JobPage> SqliteJobStore::ListJobs(v1::JobState state, size_t page_size,
     Result<StoredJob> job = ParseJob(q, 1);
     if (job.ok()) {
       page.jobs.push_back(std::move(job->job));
-    } else {  // listed from its columns, with what is wrong as its error
-      v1::Job& listed = page.jobs.emplace_back();
-      listed.set_job_id(q.Text(1));
-      listed.set_request_id(q.Text(5));
-      const int64_t stored_state = q.Int(6);
-      listed.set_state(v1::JobState_IsValid(static_cast<int>(stored_state))
-                           ? static_cast<v1::JobState>(stored_state)
-                           : v1::JOB_STATE_UNSPECIFIED);
-      listed.set_error(job.status().message());
+    } else {
+      page.jobs.push_back(ListedFromColumns(q.Text(1), q.Text(5), q.Int(6), job.status()));
     }
     last = q.Int(0);
   }
@@ -523,9 +494,7 @@ Result<std::vector<FinishedJobInfo>> SqliteJobStore::FinishedJobs() {
     out.push_back({job.job_id(), job.finished_unix_s(), static_cast<uint64_t>(q.Int(2))});
   }
   if (!q.ok()) return q.error();
-  std::stable_sort(out.begin(), out.end(), [](const FinishedJobInfo& a, const FinishedJobInfo& b) {
-    return a.finished_unix_s < b.finished_unix_s;
-  });
+  SortByFinish(&out);
   return out;
 }
 

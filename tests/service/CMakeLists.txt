@@ -1,7 +1,9 @@
 # Integration tests of the gRPC service against a real server over loopback:
 # in-process on port 0, and the swingplate-server binary as a child process.
-add_library(swingplate_service_test_support STATIC service_test_support.cc)
-target_link_libraries(swingplate_service_test_support PUBLIC swingplate_service GTest::gtest)
+# postgres_cluster: a throwaway PostgreSQL server for the job tests over both stores.
+add_library(swingplate_service_test_support STATIC service_test_support.cc postgres_cluster.cc)
+target_link_libraries(swingplate_service_test_support PUBLIC swingplate_service GTest::gtest
+  PRIVATE PkgConfig::LIBPQ)
 target_compile_definitions(swingplate_service_test_support
   PRIVATE SWINGPLATE_SERVER_BINARY="$<TARGET_FILE:swingplate-server>")
 target_compile_options(swingplate_service_test_support PRIVATE ${SWINGPLATE_WARNINGS})

@@ -2,7 +2,7 @@
 // against a real server process: bad bytes written by the test into one
 // result and one job record make GetJob / GetJobResults / WatchJob of those
 // jobs answer DATA_LOSS naming them, while ListJobs and the other jobs keep
-// working, also after a restart.
+// working, also after a restart. Over both job stores.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sqlite3.h>
@@ -10,6 +10,7 @@
 #include <string>
 #include <thread>
 
+#include "postgres_cluster.h"
 #include "service/job_store.h"
 #include "service_test_support.h"
 
@@ -31,13 +32,18 @@ v1::Job SubmitAndWait(v1::JobService::Stub& jobs, const std::string& request_id)
   return job;
 }
 
-// Runs `sql` with ?1 = job_id on the database, as another connection would.
-void Damage(const std::string& db, const char* sql, const std::string& job_id) {
+// Runs `sql` with $1 = job_id on the database, as another connection would.
+void Damage(StoreKind kind, const std::string& db, const std::string& sql,
+            const std::string& job_id) {
+  if (kind == StoreKind::kPostgres) {
+    EXPECT_EQ(PostgresCluster::Exec(db, sql, job_id), 1);
+    return;
+  }
   sqlite3* handle = nullptr;
   ASSERT_EQ(sqlite3_open(db.c_str(), &handle), SQLITE_OK);
   sqlite3_busy_timeout(handle, 10000);
   sqlite3_stmt* stmt = nullptr;
-  ASSERT_EQ(sqlite3_prepare_v2(handle, sql, -1, &stmt, nullptr), SQLITE_OK);
+  ASSERT_EQ(sqlite3_prepare_v2(handle, sql.c_str(), -1, &stmt, nullptr), SQLITE_OK);
   sqlite3_bind_text(stmt, 1, job_id.c_str(), -1, SQLITE_TRANSIENT);
   EXPECT_EQ(sqlite3_step(stmt), SQLITE_DONE) << sqlite3_errmsg(handle);
   EXPECT_EQ(sqlite3_changes(handle), 1);
@@ -111,9 +117,15 @@ void ExpectOnlyTheDamagedFail(v1::JobService::Stub& jobs, const std::string& bad
   EXPECT_EQ(list.jobs(2).job_id(), intact);
 }
 
-TEST(DamagedRowsTest, ADamagedRowFailsOnlyItsOwnJob) {
+class DamagedRowsTest : public ::testing::TestWithParam<StoreKind> {};
+
+TEST_P(DamagedRowsTest, ADamagedRowFailsOnlyItsOwnJob) {
   TempDir dir;
-  const std::string db = dir.File("jobs.sqlite");
+  const std::string db = JobDatabase(GetParam(), dir.File("jobs.sqlite"));
+  if (db.empty()) GTEST_SKIP() << "no PostgreSQL (SWINGPLATE_SKIP_POSTGRES)";
+  // 0xff: field 31 of wire type 7, which no protobuf parser accepts.
+  const std::string bad =
+      GetParam() == StoreKind::kPostgres ? "'\\xffffffff'::bytea" : "X'ffffffff'";
   auto server = std::make_unique<ChildServer>(std::vector<std::string>{"--db", db});
   std::string a, b, c;
   {
@@ -121,12 +133,12 @@ TEST(DamagedRowsTest, ADamagedRowFailsOnlyItsOwnJob) {
     a = SubmitAndWait(*stubs.jobs, "a").job_id();
     b = SubmitAndWait(*stubs.jobs, "b").job_id();
     c = SubmitAndWait(*stubs.jobs, "c").job_id();
-    // 0xff: field 31 of wire type 7, which no protobuf parser accepts.
-    Damage(db, "UPDATE results SET result = X'ffffffff' WHERE job_id = ?1 AND point_index = 1", a);
-    Damage(db, "UPDATE jobs SET job = X'ffffffff' WHERE job_id = ?1", b);
+    Damage(GetParam(), db,
+           "UPDATE results SET result = " + bad + " WHERE job_id = $1 AND point_index = 1", a);
+    Damage(GetParam(), db, "UPDATE jobs SET job = " + bad + " WHERE job_id = $1", b);
     ExpectOnlyTheDamagedFail(*stubs.jobs, a, b, c);
   }
-  // The file itself is intact (quick_check passes): the server restarts on it.
+  // The database itself is intact (SQLite: quick_check passes): the server restarts on it.
   server->Signal(SIGTERM);
   ASSERT_EQ(server->Wait(), 0);
   server = std::make_unique<ChildServer>(std::vector<std::string>{"--db", db});
@@ -134,6 +146,9 @@ TEST(DamagedRowsTest, ADamagedRowFailsOnlyItsOwnJob) {
   Stubs stubs(Connect(server->port()));
   ExpectOnlyTheDamagedFail(*stubs.jobs, a, b, c);
 }
+
+INSTANTIATE_TEST_SUITE_P(Stores, DamagedRowsTest,
+                         ::testing::Values(StoreKind::kSqlite, StoreKind::kPostgres), StoreName);
 
 }  // namespace
 }  // namespace swingplate::testing

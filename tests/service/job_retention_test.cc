@@ -1,10 +1,11 @@
 // Retention of finished jobs against a real in-process server (issue 9.5):
 // finished jobs are removed by age and, beyond a total size, the earliest
-// finished first; a running job never, however old.
+// finished first; a running job never, however old. Over both job stores.
 #include <gtest/gtest.h>
 
 #include <thread>
 
+#include "postgres_cluster.h"
 #include "service/job_store.h"
 #include "service_test_support.h"
 
@@ -77,11 +78,15 @@ bool Eventually(Done done) {
   return true;
 }
 
-TEST(JobRetentionTest, BeyondTheSizeTheEarliestFinishedGoFirstNeverARunningJob) {
+class JobRetentionTest : public ::testing::TestWithParam<StoreKind> {};
+
+TEST_P(JobRetentionTest, BeyondTheSizeTheEarliestFinishedGoFirstNeverARunningJob) {
   service::ServerOptions options = InProcessServer::Options();
   options.job_retention.max_age_s = 0;
   options.job_retention.max_bytes = 2'000'000;
-  InProcessServer server(options);
+  std::unique_ptr<InProcessServer> started = ServerOnStore(GetParam(), options);
+  if (!started) GTEST_SKIP() << "no PostgreSQL (SWINGPLATE_SKIP_POSTGRES)";
+  InProcessServer& server = *started;
   const v1::Job running = Submit(server.jobs(), EndlessJob("running"));
   const v1::Job a = SubmitAndWait(server.jobs(), HistoryJob("a"));
   SubmitAndWait(server.jobs(), HistoryJob("b"));
@@ -96,10 +101,12 @@ TEST(JobRetentionTest, BeyondTheSizeTheEarliestFinishedGoFirstNeverARunningJob) 
   EXPECT_EQ(job.state(), v1::JOB_STATE_RUNNING);
 }
 
-TEST(JobRetentionTest, FinishedJobsOlderThanTheAgeAreRemovedRunningOnesStay) {
+TEST_P(JobRetentionTest, FinishedJobsOlderThanTheAgeAreRemovedRunningOnesStay) {
   service::ServerOptions options = InProcessServer::Options();
   options.job_retention.max_age_s = 1;
-  InProcessServer server(options);
+  std::unique_ptr<InProcessServer> started = ServerOnStore(GetParam(), options);
+  if (!started) GTEST_SKIP() << "no PostgreSQL (SWINGPLATE_SKIP_POSTGRES)";
+  InProcessServer& server = *started;
   const v1::Job running = Submit(server.jobs(), EndlessJob("running"));
   v1::SubmitJobRequest quick;
   quick.set_request_id("quick");
@@ -118,6 +125,9 @@ TEST(JobRetentionTest, FinishedJobsOlderThanTheAgeAreRemovedRunningOnesStay) {
   EXPECT_LT(job.started_unix_s(), now - 1.0);
   EXPECT_EQ(ListedRequestIds(server.jobs()), (std::vector<std::string>{"running"}));
 }
+
+INSTANTIATE_TEST_SUITE_P(Stores, JobRetentionTest,
+                         ::testing::Values(StoreKind::kSqlite, StoreKind::kPostgres), StoreName);
 
 }  // namespace
 }  // namespace swingplate::testing

@@ -1,12 +1,14 @@
 // JobService against an in-process server: submit (idempotent on
 // request_id), watch (resumable), results and job lists (paged), cancel,
-// errors and the concurrent-jobs limit.
+// errors and the concurrent-jobs limit; each over both job stores (SQLite
+// and PostgreSQL, postgres_cluster.h).
 #include <gtest/gtest.h>
 
 #include <set>
 #include <thread>
 
 #include "convert/scenario_conversion.h"
+#include "postgres_cluster.h"
 #include "service/stream_gauges.h"
 #include "service_test_support.h"
 
@@ -50,14 +52,17 @@ Watched Watch(v1::JobService::Stub& jobs, const std::string& job_id, uint64_t fr
   return out;
 }
 
-class JobsTest : public ::testing::Test {
+class JobsTest : public ::testing::TestWithParam<StoreKind> {
  protected:
-  void SetUp() override { server_ = std::make_unique<InProcessServer>(); }
+  void SetUp() override {
+    server_ = ServerOnStore(GetParam(), InProcessServer::Options());
+    if (!server_) GTEST_SKIP() << "no PostgreSQL (SWINGPLATE_SKIP_POSTGRES)";
+  }
   v1::JobService::Stub& jobs() { return server_->jobs(); }
   std::unique_ptr<InProcessServer> server_;
 };
 
-TEST_F(JobsTest, SubmitWatchAndFetchResults) {
+TEST_P(JobsTest, SubmitWatchAndFetchResults) {
   const v1::SubmitJobRequest request = SweepJob("sweep-a", 5);
   v1::Job job;
   ASSERT_TRUE(Submit(jobs(), request, &job).ok());
@@ -122,7 +127,7 @@ TEST_F(JobsTest, SubmitWatchAndFetchResults) {
   EXPECT_EQ(tail.updates[2].result_index(), 4u);
 }
 
-TEST_F(JobsTest, SubmittingTheSameRequestIdTwiceRunsOnce) {
+TEST_P(JobsTest, SubmittingTheSameRequestIdTwiceRunsOnce) {
   const v1::SubmitJobRequest request = SweepJob("twice", 3);
   v1::Job first, second;
   ASSERT_TRUE(Submit(jobs(), request, &first).ok());
@@ -142,7 +147,7 @@ TEST_F(JobsTest, SubmittingTheSameRequestIdTwiceRunsOnce) {
   EXPECT_EQ(Submit(jobs(), different, &third).error_code(), grpc::StatusCode::ALREADY_EXISTS);
 }
 
-TEST_F(JobsTest, ListJobsPagesAndFilters) {
+TEST_P(JobsTest, ListJobsPagesAndFilters) {
   std::vector<std::string> ids;
   for (int i = 0; i < 3; ++i) {
     v1::Job job;
@@ -179,7 +184,7 @@ TEST_F(JobsTest, ListJobsPagesAndFilters) {
   ExpectBadRequest(jobs().ListJobs(&c4, bad, &ignored), "page_token");
 }
 
-TEST_F(JobsTest, CancelStopsARunningJob) {
+TEST_P(JobsTest, CancelStopsARunningJob) {
   v1::SubmitJobRequest request = SweepJob("endless", 20);
   *request.mutable_sweep()->mutable_base() = EndlessScenario();
   v1::Job job;
@@ -205,7 +210,7 @@ TEST_F(JobsTest, CancelStopsARunningJob) {
 // Cancelling while points are finishing: the watch that follows and
 // GetJobResults agree on the results, every time (a point that completes
 // after the cancel is not recorded, so none can slip in after the watch ended).
-TEST_F(JobsTest, AfterACancelWatchAndResultsAgree) {
+TEST_P(JobsTest, AfterACancelWatchAndResultsAgree) {
   for (int round = 0; round < 30; ++round) {
     v1::SubmitJobRequest request = SweepJob("race-" + std::to_string(round), 2000, 0.001);
     v1::Job job;
@@ -237,7 +242,7 @@ TEST_F(JobsTest, AfterACancelWatchAndResultsAgree) {
   }
 }
 
-TEST_F(JobsTest, SingleScenarioJob) {
+TEST_P(JobsTest, SingleScenarioJob) {
   v1::SubmitJobRequest request;
   request.set_request_id("single");
   *request.mutable_scenario() = ScenarioMessage(0.05);
@@ -252,7 +257,7 @@ TEST_F(JobsTest, SingleScenarioJob) {
                           convert::ToMessage(RunInLibrary(request.scenario()).summary)));
 }
 
-TEST_F(JobsTest, InvalidJobsAreRejected) {
+TEST_P(JobsTest, InvalidJobsAreRejected) {
   v1::Job job;
   v1::SubmitJobRequest no_work;
   no_work.set_request_id("x");
@@ -274,10 +279,14 @@ TEST_F(JobsTest, InvalidJobsAreRejected) {
   EXPECT_EQ(Watch(jobs(), "job-none").status.error_code(), grpc::StatusCode::NOT_FOUND);
 }
 
-TEST(JobsLimitTest, ConcurrentJobsLimit) {
+class JobsLimitTest : public ::testing::TestWithParam<StoreKind> {};
+
+TEST_P(JobsLimitTest, ConcurrentJobsLimit) {
   service::ServerOptions options = InProcessServer::Options();
   options.limits.max_concurrent_jobs = 1;
-  InProcessServer server(options);
+  std::unique_ptr<InProcessServer> started = ServerOnStore(GetParam(), options);
+  if (!started) GTEST_SKIP() << "no PostgreSQL (SWINGPLATE_SKIP_POSTGRES)";
+  InProcessServer& server = *started;
   v1::SubmitJobRequest endless = SweepJob("endless", 10);
   *endless.mutable_sweep()->mutable_base() = EndlessScenario();
   v1::Job first, second;
@@ -301,7 +310,7 @@ TEST(JobsLimitTest, ConcurrentJobsLimit) {
 // Every WatchJob that ends without a client cancel used to leak its call and
 // outlet (a cycle through the outlet's cancel hook, issue 9.4): the outlets
 // alive return to their former count once the streams are done.
-TEST_F(JobsTest, WatchesThatEndNormallyFreeTheirStreams) {
+TEST_P(JobsTest, WatchesThatEndNormallyFreeTheirStreams) {
   using service::StreamGauges;
   v1::Job job;
   ASSERT_TRUE(Submit(jobs(), SweepJob("leak", 2), &job).ok());
@@ -326,6 +335,11 @@ TEST_F(JobsTest, WatchesThatEndNormallyFreeTheirStreams) {
   EXPECT_TRUE(Watch(jobs(), job.job_id()).status.ok());
   EXPECT_EQ(settled(before), before);
 }
+
+INSTANTIATE_TEST_SUITE_P(Stores, JobsTest,
+                         ::testing::Values(StoreKind::kSqlite, StoreKind::kPostgres), StoreName);
+INSTANTIATE_TEST_SUITE_P(Stores, JobsLimitTest,
+                         ::testing::Values(StoreKind::kSqlite, StoreKind::kPostgres), StoreName);
 
 }  // namespace
 }  // namespace swingplate::testing

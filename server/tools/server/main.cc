@@ -70,8 +70,14 @@ int main(int argc, char** argv) {
                  "worker threads for solves (0 = the CPUs this process may use, container CPU "
                  "limit included)")
       ->capture_default_str();
-  app.add_option("--db", options.db_path, "SQLite file for jobs and their results")
+  app.add_option("--db", options.db_path,
+                 "where jobs and their results live: a SQLite file (PATH or sqlite:PATH; one "
+                 "server per file) or a PostgreSQL database (postgresql://USER@HOST:PORT/DB; the "
+                 "password from the URI, PGPASSFILE or --db-password-file)")
       ->capture_default_str();
+  app.add_option("--db-password-file", options.db_password_file,
+                 "file whose first line is the PostgreSQL password (for a postgresql:// --db)")
+      ->check(CLI::ExistingFile);
   app.add_option("--grace", grace_s, "seconds that calls in progress get to finish on SIGTERM")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);

@@ -37,6 +37,9 @@ RUN apt-get update \
  && apt-get install -y --no-install-recommends \
       libgrpc++1.51 libgrpc29 libprotobuf32 libsqlite3-0 libabsl20220623 libcpp-httplib0.11 libbrotli1 \
       libc-ares2 libre2-9 libssl3 zlib1g libstdc++6 libgcc-s1 libc6 \
+      libpq5 libgssapi-krb5-2 libkrb5-3 libk5crypto3 libkrb5support0 libcom-err2 libkeyutils1 \
+      libldap-2.5-0 libsasl2-2 libgnutls30 libp11-kit0 libidn2-0 libunistring2 libtasn1-6 \
+      libnettle8 libhogweed6 libgmp10 libffi8 \
       ca-certificates \
  && rm -rf /var/lib/apt/lists/*
 RUN groupadd --system --gid 10001 swingplate \

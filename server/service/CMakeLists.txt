@@ -39,6 +39,7 @@ add_library(swingplate_service STATIC
   simulate_stream.cc
   simulation_service.cc
   sqlite_job_store.cc
+  store_monitor.cc
   sweep_stream.cc
   task_window.cc
   token_file.cc

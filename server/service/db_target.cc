@@ -18,9 +18,8 @@ std::string RedactUserInfo(std::string_view uri) {
   if (scheme_end == std::string_view::npos) return std::string(uri);
   const size_t start = scheme_end + 3;
   const size_t path = uri.find('/', start);
-  const std::string_view authority = uri.substr(start, path == std::string_view::npos
-                                                           ? std::string_view::npos
-                                                           : path - start);
+  const std::string_view authority =
+      uri.substr(start, path == std::string_view::npos ? std::string_view::npos : path - start);
   const size_t at = authority.rfind('@');
   if (at == std::string_view::npos) return std::string(uri);
   const size_t colon = authority.substr(0, at).find(':');

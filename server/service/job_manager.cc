@@ -335,6 +335,9 @@ Status JobManager::Start(const StoredJob& stored) {
   {
     MutexLock lock(&mu_);
     if (paused_) return Status::Ok();  // stays RUNNING in the store; resumes next start
+    // Resumed while it runs (ResumeUnfinished after the database came back,
+    // racing with Submit): it runs once.
+    if (running_.count(job.job_id()) > 0) return Status::Ok();
     running_[job.job_id()] = running;
   }
   housekeeping_cv_.NotifyAll();  // a new deadline
@@ -359,6 +362,7 @@ void JobManager::RunJobPoint(const std::shared_ptr<RunningJob>& job, uint64_t in
   if (job->stop.load() && result.summary().status() == v1::RUN_STATUS_CANCELLED) return;
   std::string job_id;
   std::shared_ptr<TaskWindow> window;
+  bool database_away = false;
   {
     MutexLock lock(&job->mu);
     job_id = job->job.job_id();
@@ -379,12 +383,22 @@ void JobManager::RunJobPoint(const std::shared_ptr<RunningJob>& job, uint64_t in
       ++job->done;
       *job->job.mutable_progress() = job->clock.Make(job->done);
       Result<uint64_t> stored = store_->AddResult(job->job, result);
-      if (!stored.ok()) s = FromStore(stored.status());
-      if (stored.ok()) job->stored += bytes;
+      if (stored.ok()) {
+        job->stored += bytes;
+      } else if (stored.status().code() == StatusCode::kUnavailable) {
+        // The database is away: the job pauses here (it stays RUNNING in
+        // the store) and resumes when the database answers again
+        // (ResumeUnfinished); this point runs again then.
+        --job->done;
+        job->paused = true;
+        database_away = true;
+      } else {
+        s = FromStore(stored.status());
+      }
     }
     if (!s.ok() && job->error.empty()) job->error = s.error_message();
   }
-  if (!s.ok()) {
+  if (!s.ok() || database_away) {
     job->stop.store(true);
     if (window) window->Stop();
   }

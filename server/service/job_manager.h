@@ -63,7 +63,10 @@ class JobManager {
   grpc::Status Submit(const v1::SubmitJobRequest& request, const std::string& owner, v1::Job* job);
   grpc::Status Cancel(const std::string& job_id, v1::Job* job);
 
-  // Restarts every unfinished job found in the store.
+  // Restarts every unfinished job found in the store that is not running
+  // here: at start, and when the database answers again after an outage (a
+  // job whose point could not be stored then ended here, but is still
+  // RUNNING in the store: it resumes, its stored points kept).
   Status ResumeUnfinished();
   // Stops all running points; the jobs stay unfinished in the store.
   void Pause();

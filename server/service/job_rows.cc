@@ -31,7 +31,7 @@ v1::Job ListedFromColumns(std::string job_id, std::string request_id, int64_t st
   listed.set_job_id(std::move(job_id));
   listed.set_request_id(std::move(request_id));
   listed.set_state(v1::JobState_IsValid(static_cast<int>(state)) ? static_cast<v1::JobState>(state)
-                                                                  : v1::JOB_STATE_UNSPECIFIED);
+                                                                 : v1::JOB_STATE_UNSPECIFIED);
   listed.set_error(problem.message());
   return listed;
 }

@@ -64,10 +64,10 @@ class JobStore {
  public:
   virtual ~JobStore() = default;
 
-  // False while the store's database cannot be reached (a PostgreSQL server
-  // away; calls answer UNAVAILABLE meanwhile): the job service reports
-  // NOT_SERVING.
-  virtual bool reachable() const { return true; }
+  // Whether the store's database answers (a PostgreSQL server may be away:
+  // calls answer UNAVAILABLE meanwhile; the store reconnects on a call). A
+  // SQLite file has nothing to check. The job service's health follows it.
+  virtual Status Ping() { return Status::Ok(); }
 
   // Inserts `job` unless a job with the same owner and request_id exists.
   // Returns the stored job and whether this call created it.

@@ -158,9 +158,9 @@ Result<std::unique_ptr<PostgresJobStore>> PostgresJobStore::Open(Options options
   return store;
 }
 
-bool PostgresJobStore::reachable() const {
+Status PostgresJobStore::Ping() {
   MutexLock lock(&mu_);
-  return reachable_;
+  return Run("SELECT 1", {}).status();
 }
 
 Status PostgresJobStore::Unreachable(const std::string& why) const {
@@ -189,8 +189,12 @@ Status PostgresJobStore::Connect() {
   keys.push_back(nullptr);
   values.push_back(nullptr);
   conn_ = PQconnectdbParams(keys.data(), values.data(), /*expand_dbname=*/1);
-  Status s = PQstatus(conn_) == CONNECTION_OK ? Setup() : Unreachable(Trimmed(PQerrorMessage(conn_)));
-  reachable_ = s.ok();
+  // Notices ("relation already exists, skipping", a shutdown's WARNING) are
+  // not ours to print: errors that matter come back as results.
+  PQsetNoticeProcessor(
+      conn_, [](void*, const char*) {}, nullptr);
+  Status s =
+      PQstatus(conn_) == CONNECTION_OK ? Setup() : Unreachable(Trimmed(PQerrorMessage(conn_)));
   if (s.ok()) {
     backoff_ = Clock::duration::zero();
     return s;
@@ -215,8 +219,9 @@ Status PostgresJobStore::Setup() {
 }
 
 Status PostgresJobStore::Migrate() {
-  if (Status s = Exec("CREATE TABLE IF NOT EXISTS swingplate_schema ("
-                      "version INTEGER PRIMARY KEY, migrated_at TIMESTAMPTZ NOT NULL DEFAULT now())");
+  if (Status s =
+          Exec("CREATE TABLE IF NOT EXISTS swingplate_schema ("
+               "version INTEGER PRIMARY KEY, migrated_at TIMESTAMPTZ NOT NULL DEFAULT now())");
       !s.ok()) {
     return s;
   }
@@ -249,9 +254,9 @@ Status PostgresJobStore::Migrate() {
 }
 
 Status PostgresJobStore::TakeServerLock() {
-  Result<Rows> taken = Query(
-      "SELECT CASE WHEN pg_try_advisory_lock($1, $2) THEN 1 ELSE 0 END::int8",
-      {Int(kLockSpace), Int(kServerLock)});
+  Result<Rows> taken =
+      Query("SELECT CASE WHEN pg_try_advisory_lock($1, $2) THEN 1 ELSE 0 END::int8",
+            {Int(kLockSpace), Int(kServerLock)});
   if (!taken.ok()) return taken.status();
   if (taken->Int(0, 0) == 1) return Status::Ok();
   Result<Rows> holder = Query(
@@ -267,16 +272,16 @@ Status PostgresJobStore::TakeServerLock() {
 }
 
 Status PostgresJobStore::Failure(const PGresult* result) {
-  const std::string message =
-      Scrub(Trimmed(result != nullptr ? PQresultErrorMessage(result) : PQerrorMessage(conn_)),
-            secret_);
+  const std::string message = Scrub(
+      Trimmed(result != nullptr ? PQresultErrorMessage(result) : PQerrorMessage(conn_)), secret_);
   const char* state = result != nullptr ? PQresultErrorField(result, PG_DIAG_SQLSTATE) : nullptr;
   const std::string code = state != nullptr ? state : "";
-  // Class 08 (connection exception), 57P01..03 (the server shutting down or
+  // No SQLSTATE (libpq's own error: the socket closed), class 08
+  // (connection exception), 57P01..03 (the server shutting down or
   // starting): the database is away; the next call connects again.
-  if (PQstatus(conn_) != CONNECTION_OK || code.rfind("08", 0) == 0 || code.rfind("57P0", 0) == 0) {
+  if (PQstatus(conn_) != CONNECTION_OK || code.empty() || code.rfind("08", 0) == 0 ||
+      code.rfind("57P0", 0) == 0) {
     broken_ = true;
-    reachable_ = false;
     return Unreachable(message);
   }
   // XX001/XX002: PostgreSQL found a damaged page: lost data, as in SQLite.
@@ -288,8 +293,8 @@ Status PostgresJobStore::Exec(const char* sql) {
   if (Status s = Connect(); !s.ok()) return s;
   PGresult* result = PQexec(conn_, sql);
   const ExecStatusType status = PQresultStatus(result);
-  Status out = status == PGRES_COMMAND_OK || status == PGRES_TUPLES_OK ? Status::Ok()
-                                                                        : Failure(result);
+  Status out =
+      status == PGRES_COMMAND_OK || status == PGRES_TUPLES_OK ? Status::Ok() : Failure(result);
   PQclear(result);
   return out;
 }
@@ -358,8 +363,8 @@ Result<std::pair<StoredJob, bool>> PostgresJobStore::CreateJob(const StoredJob& 
 Result<std::optional<StoredJob>> PostgresJobStore::GetJobWhere(
     const char* condition, std::initializer_list<Param> params) {
   MutexLock lock(&mu_);
-  const std::string sql = std::string("SELECT job_id, job, request, owner FROM jobs WHERE ") +
-                          condition;
+  const std::string sql =
+      std::string("SELECT job_id, job, request, owner FROM jobs WHERE ") + condition;
   Result<Rows> rows = Run(sql.c_str(), params);
   if (!rows.ok()) return rows.status();
   if (rows->size() == 0) return std::optional<StoredJob>();
@@ -420,9 +425,10 @@ Result<uint64_t> PostgresJobStore::AddResultOnce(const v1::Job& job,
   if (!inserted.ok()) return Abandon(inserted.status());
   if (inserted->affected() == 0) {
     (void)Abandon(Status::Ok());
-    Result<Rows> first = Query("SELECT arrival::int8 FROM results WHERE job_id = $1 AND "
-                               "point_index = $2",
-                               {Bytes(job.job_id()), Int(index)});
+    Result<Rows> first = Query(
+        "SELECT arrival::int8 FROM results WHERE job_id = $1 AND "
+        "point_index = $2",
+        {Bytes(job.job_id()), Int(index)});
     if (!first.ok()) return first.status();
     return static_cast<uint64_t>(first->size() > 0 ? first->Int(0, 0) : 0);
   }
@@ -433,10 +439,10 @@ Result<uint64_t> PostgresJobStore::AddResultOnce(const v1::Job& job,
 Result<std::vector<StoredResult>> PostgresJobStore::ResultsByArrival(std::string_view job_id,
                                                                      uint64_t from, size_t limit) {
   MutexLock lock(&mu_);
-  Result<Rows> rows = Run(
-      "SELECT arrival::int8, result, point_index::int8 FROM results WHERE job_id = $1 AND "
-      "arrival >= $2 ORDER BY arrival LIMIT $3",
-      {Bytes(job_id), Int(static_cast<int64_t>(from)), Int(static_cast<int64_t>(limit))});
+  Result<Rows> rows =
+      Run("SELECT arrival::int8, result, point_index::int8 FROM results WHERE job_id = $1 AND "
+          "arrival >= $2 ORDER BY arrival LIMIT $3",
+          {Bytes(job_id), Int(static_cast<int64_t>(from)), Int(static_cast<int64_t>(limit))});
   if (!rows.ok()) return rows.status();
   std::vector<StoredResult> out(static_cast<size_t>(rows->size()));
   for (int i = 0; i < rows->size(); ++i) {
@@ -455,10 +461,10 @@ Result<std::vector<v1::PointResult>> PostgresJobStore::ResultsByIndex(std::strin
   *next = 0;
   MutexLock lock(&mu_);
   // One row more than asked tells whether anything follows.
-  Result<Rows> rows = Run(
-      "SELECT point_index::int8, result FROM results WHERE job_id = $1 AND point_index >= $2 "
-      "ORDER BY point_index LIMIT $3",
-      {Bytes(job_id), Int(static_cast<int64_t>(start)), Int(static_cast<int64_t>(limit) + 1)});
+  Result<Rows> rows =
+      Run("SELECT point_index::int8, result FROM results WHERE job_id = $1 AND point_index >= $2 "
+          "ORDER BY point_index LIMIT $3",
+          {Bytes(job_id), Int(static_cast<int64_t>(start)), Int(static_cast<int64_t>(limit) + 1)});
   if (!rows.ok()) return rows.status();
   std::vector<v1::PointResult> out;
   uint64_t bytes = 0;
@@ -478,9 +484,9 @@ Result<std::vector<v1::PointResult>> PostgresJobStore::ResultsByIndex(std::strin
 
 Result<std::vector<uint64_t>> PostgresJobStore::StoredPointIndices(std::string_view job_id) {
   MutexLock lock(&mu_);
-  Result<Rows> rows = Run(
-      "SELECT point_index::int8 FROM results WHERE job_id = $1 ORDER BY point_index",
-      {Bytes(job_id)});
+  Result<Rows> rows =
+      Run("SELECT point_index::int8 FROM results WHERE job_id = $1 ORDER BY point_index",
+          {Bytes(job_id)});
   if (!rows.ok()) return rows.status();
   std::vector<uint64_t> out(static_cast<size_t>(rows->size()));
   for (int i = 0; i < rows->size(); ++i) out[i] = static_cast<uint64_t>(rows->Int(i, 0));
@@ -493,12 +499,12 @@ Result<JobPage> PostgresJobStore::ListJobs(v1::JobState state, size_t page_size,
   Result<int64_t> after = ParsePageToken(page_token);
   if (!after.ok()) return after.status();
   MutexLock lock(&mu_);
-  Result<Rows> rows = Run(
-      "SELECT seq::int8, job_id, job, request, owner, request_id, state::int8 FROM jobs "
-      "WHERE seq > $1 AND ($2 = 0 OR state = $2) AND ($3 = 0 OR owner = $4) "
-      "ORDER BY seq LIMIT $5",
-      {Int(*after), State(state), Int(owner.has_value()), Bytes(owner.value_or("")),
-       Int(static_cast<int64_t>(page_size) + 1)});
+  Result<Rows> rows =
+      Run("SELECT seq::int8, job_id, job, request, owner, request_id, state::int8 FROM jobs "
+          "WHERE seq > $1 AND ($2 = 0 OR state = $2) AND ($3 = 0 OR owner = $4) "
+          "ORDER BY seq LIMIT $5",
+          {Int(*after), State(state), Int(owner.has_value()), Bytes(owner.value_or("")),
+           Int(static_cast<int64_t>(page_size) + 1)});
   if (!rows.ok()) return rows.status();
   JobPage page;
   int64_t last = *after;
@@ -507,8 +513,8 @@ Result<JobPage> PostgresJobStore::ListJobs(v1::JobState state, size_t page_size,
       page.next_page_token = std::to_string(last);
       break;
     }
-    Result<StoredJob> job = ParseStoredJob(rows->Bytes(i, 1), rows->Bytes(i, 2),
-                                           rows->Bytes(i, 3), rows->Bytes(i, 4));
+    Result<StoredJob> job =
+        ParseStoredJob(rows->Bytes(i, 1), rows->Bytes(i, 2), rows->Bytes(i, 3), rows->Bytes(i, 4));
     if (job.ok()) {
       page.jobs.push_back(std::move(job->job));
     } else {
@@ -522,9 +528,9 @@ Result<JobPage> PostgresJobStore::ListJobs(v1::JobState state, size_t page_size,
 
 Result<std::vector<StoredJob>> PostgresJobStore::UnfinishedJobs() {
   MutexLock lock(&mu_);
-  Result<Rows> rows = Run(
-      "SELECT job_id, job, request, owner FROM jobs WHERE state IN ($1, $2) ORDER BY seq",
-      {State(v1::JOB_STATE_QUEUED), State(v1::JOB_STATE_RUNNING)});
+  Result<Rows> rows =
+      Run("SELECT job_id, job, request, owner FROM jobs WHERE state IN ($1, $2) ORDER BY seq",
+          {State(v1::JOB_STATE_QUEUED), State(v1::JOB_STATE_RUNNING)});
   if (!rows.ok()) return rows.status();
   std::vector<StoredJob> out;
   for (int i = 0; i < rows->size(); ++i) {
@@ -541,31 +547,31 @@ Result<std::vector<StoredJob>> PostgresJobStore::UnfinishedJobs() {
 
 Result<uint64_t> PostgresJobStore::JobBytes(std::string_view job_id) {
   MutexLock lock(&mu_);
-  Result<Rows> rows = Run(
-      "SELECT COALESCE(SUM(octet_length(job) + octet_length(request) + result_bytes), 0)::int8 "
-      "FROM jobs WHERE job_id = $1",
-      {Bytes(job_id)});
+  Result<Rows> rows =
+      Run("SELECT COALESCE(SUM(octet_length(job) + octet_length(request) + result_bytes), 0)::int8 "
+          "FROM jobs WHERE job_id = $1",
+          {Bytes(job_id)});
   if (!rows.ok()) return rows.status();
   return static_cast<uint64_t>(rows->Int(0, 0));
 }
 
 Result<uint64_t> PostgresJobStore::TotalBytes() {
   MutexLock lock(&mu_);
-  Result<Rows> rows = Run(
-      "SELECT COALESCE(SUM(octet_length(job) + octet_length(request) + result_bytes), 0)::int8 "
-      "FROM jobs",
-      {});
+  Result<Rows> rows =
+      Run("SELECT COALESCE(SUM(octet_length(job) + octet_length(request) + result_bytes), 0)::int8 "
+          "FROM jobs",
+          {});
   if (!rows.ok()) return rows.status();
   return static_cast<uint64_t>(rows->Int(0, 0));
 }
 
 Result<std::vector<FinishedJobInfo>> PostgresJobStore::FinishedJobs() {
   MutexLock lock(&mu_);
-  Result<Rows> rows = Run(
-      "SELECT job, (octet_length(job) + octet_length(request) + result_bytes)::int8 FROM jobs "
-      "WHERE state IN ($1, $2, $3)",
-      {State(v1::JOB_STATE_SUCCEEDED), State(v1::JOB_STATE_FAILED),
-       State(v1::JOB_STATE_CANCELLED)});
+  Result<Rows> rows =
+      Run("SELECT job, (octet_length(job) + octet_length(request) + result_bytes)::int8 FROM jobs "
+          "WHERE state IN ($1, $2, $3)",
+          {State(v1::JOB_STATE_SUCCEEDED), State(v1::JOB_STATE_FAILED),
+           State(v1::JOB_STATE_CANCELLED)});
   if (!rows.ok()) return rows.status();
   std::vector<FinishedJobInfo> out;
   for (int i = 0; i < rows->size(); ++i) {

@@ -44,8 +44,8 @@ namespace swingplate::service {
 class PostgresJobStore final : public JobStore {
  public:
   struct Options {
-    std::string uri;       // libpq connection URI
-    std::string password;  // if not empty: overrides the URI's (--db-password-file)
+    std::string uri;        // libpq connection URI
+    std::string password;   // if not empty: overrides the URI's (--db-password-file)
     bool exclusive = true;  // take the one-server-per-database lock
   };
   // Fails for a URI libpq cannot parse, a database another server holds and
@@ -56,8 +56,7 @@ class PostgresJobStore final : public JobStore {
 
   // The schema version this server writes.
   static int SchemaVersion();
-  // False while the database cannot be reached (the last attempt failed).
-  bool reachable() const override;
+  Status Ping() override;  // SELECT 1 (connecting if needed)
 
   Result<std::pair<StoredJob, bool>> CreateJob(const StoredJob& job) override;
   Result<std::optional<StoredJob>> GetJob(std::string_view job_id) override;
@@ -109,8 +108,7 @@ class PostgresJobStore final : public JobStore {
   Status Unreachable(const std::string& why) const;
   Result<std::optional<StoredJob>> GetJobWhere(const char* condition,
                                                std::initializer_list<Param> params);
-  Result<uint64_t> AddResultOnce(const v1::Job& job, const v1::PointResult& result)
-      REQUIRES(mu_);
+  Result<uint64_t> AddResultOnce(const v1::Job& job, const v1::PointResult& result) REQUIRES(mu_);
 
   const Options options_;
   const std::string shown_;   // the redacted URI
@@ -119,7 +117,6 @@ class PostgresJobStore final : public JobStore {
   mutable Mutex mu_;
   pg_conn* conn_ GUARDED_BY(mu_) = nullptr;
   bool broken_ GUARDED_BY(mu_) = false;  // the last statement lost the connection
-  bool reachable_ GUARDED_BY(mu_) = false;
   Status last_error_ GUARDED_BY(mu_);
   Clock::time_point next_attempt_ GUARDED_BY(mu_){};
   Clock::duration backoff_ GUARDED_BY(mu_){};

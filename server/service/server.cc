@@ -15,6 +15,7 @@
 #include "service/reflection_service.h"
 #include "service/simulation_service.h"
 #include "service/sqlite_job_store.h"
+#include "service/store_monitor.h"
 #include "service/stream_slots.h"
 #include "text/pem.h"
 
@@ -182,11 +183,16 @@ Result<std::unique_ptr<SwingplateServer>> SwingplateServer::Start(const ServerOp
     }
     return Status::FailedPrecondition(why);
   }
-  if (Status resumed = s->jobs_->ResumeUnfinished(); !resumed.ok()) {
-    Log(LogLevel::kError, "jobs not resumed", {{"error", resumed.message()}});
-  }
+  JobManager* jobs = s->jobs_.get();
+  auto resume = [jobs] {
+    if (Status resumed = jobs->ResumeUnfinished(); !resumed.ok()) {
+      Log(LogLevel::kError, "jobs not resumed", {{"error", resumed.message()}});
+    }
+  };
+  resume();
   s->health_->SetAllServing(true);
-  if (!s->store_->reachable()) s->health_->SetServing(kJobServiceName, false);
+  s->store_monitor_ =
+      std::make_unique<StoreMonitor>(s->store_.get(), s->health_.get(), kJobServiceName, resume);
   Log(LogLevel::kInfo, "listening",
       {{"address", options.listen},
        {"port", std::to_string(s->port_)},
@@ -201,6 +207,7 @@ void SwingplateServer::Shutdown(std::chrono::milliseconds grace,
                                 std::chrono::milliseconds drain_delay) {
   if (shut_down_) return;
   shut_down_ = true;
+  if (store_monitor_) store_monitor_->Stop();
   Log(LogLevel::kInfo, "draining",
       {{"grace_ms", std::to_string(grace.count())},
        {"drain_delay_ms", std::to_string(drain_delay.count())}});

@@ -7,7 +7,9 @@
 // in-process on port 0.
 //
 // Health: every name NOT_SERVING until the server listens, then SERVING;
-// a component may set its own service's name later (health()).
+// a component may set its own service's name later (health()); the job
+// service's is NOT_SERVING while its database cannot be reached
+// (store_monitor.h).
 //
 // Shutdown (SIGTERM in the binary): health turns NOT_SERVING (for an optional
 // drain delay the server still accepts calls), running jobs are
@@ -70,6 +72,7 @@ class StreamSlots;
 class JobServiceImpl;
 class HealthService;
 class ReflectionDatabase;
+class StoreMonitor;
 
 // The health names of the two services (their full proto names).
 extern const char* const kSimulationServiceName;
@@ -111,6 +114,7 @@ class SwingplateServer {
   std::unique_ptr<grpc::Service> reflection_v1_;
   std::unique_ptr<grpc::Service> reflection_v1alpha_;
   std::unique_ptr<grpc::Server> server_;
+  std::unique_ptr<StoreMonitor> store_monitor_;  // the job service's health follows the store
   int port_ = 0;
   bool shut_down_ = false;
 };

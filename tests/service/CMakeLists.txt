@@ -25,6 +25,7 @@ foreach(test
     job_limits_test
     job_retention_test
     damaged_rows_test
+    postgres_store_test
     health_reflection_test
     call_guard_test
     evaluate_cost_test

@@ -54,6 +54,10 @@ std::string StoreName(const ::testing::TestParamInfo<StoreKind>& info) {
   return info.param == StoreKind::kSqlite ? "Sqlite" : "Postgres";
 }
 
+void PrintTo(StoreKind kind, std::ostream* os) {
+  *os << (kind == StoreKind::kSqlite ? "Sqlite" : "Postgres");
+}
+
 PostgresCluster* PostgresCluster::Shared() {
   static PostgresCluster* cluster = [] {
     std::unique_ptr<PostgresCluster> c(new PostgresCluster());
@@ -109,10 +113,10 @@ PostgresCluster::~PostgresCluster() {
 
 bool PostgresCluster::Start() {
   const std::string options = "-c listen_addresses='' -k " + dir_ + " -p " + kPort +
-                              " -c fsync=off -c synchronous_commit=off -c full_page_writes=off"
+                              " -c fsync=off -c full_page_writes=off"
                               " -c max_connections=60";
-  running_ = Run("pg_ctl",
-                 {"-D", dir_ + "/data", "-l", dir_ + "/log", "-w", "-t", "60", "-o", options, "start"});
+  running_ = Run("pg_ctl", {"-D", dir_ + "/data", "-l", dir_ + "/log", "-w", "-t", "60", "-o",
+                            options, "start"});
   return running_;
 }
 
@@ -173,8 +177,8 @@ int PostgresCluster::Exec(const std::string& uri, const std::string& sql,
     const int lengths[] = {static_cast<int>(param.size())};
     const int formats[] = {1};
     const bool with_param = sql.find("$1") != std::string::npos;
-    PGresult* r = PQexecParams(conn, sql.c_str(), with_param ? 1 : 0, nullptr, values, lengths,
-                               formats, 0);
+    PGresult* r =
+        PQexecParams(conn, sql.c_str(), with_param ? 1 : 0, nullptr, values, lengths, formats, 0);
     if (PQresultStatus(r) == PGRES_COMMAND_OK || PQresultStatus(r) == PGRES_TUPLES_OK) {
       changed = std::atoi(PQcmdTuples(r));
     } else {

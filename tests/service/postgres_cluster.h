@@ -2,9 +2,10 @@
 // postgresql-15 (scripts/setup.sh installs it) in a fresh directory under
 // /tmp, listening only on a Unix socket in that directory (no port to
 // collide), password authentication (scram-sha-256) for a role with a random
-// password, fsync off. Run as the unprivileged `postgres` user when the test
-// runs as root (CI does; PostgreSQL refuses to run as root). Stopped and
-// removed when the test process exits.
+// password, fsync off (a committed transaction survives a crash of the
+// database server, Stop(), not one of the machine). Run as the unprivileged `postgres` user when
+// the test runs as root (CI does; PostgreSQL refuses to run as root). Stopped and removed when the
+// test process exits.
 //
 // Each test takes its own database (NewDatabase()), so tests sharing a
 // cluster do not see each other's jobs.
@@ -17,6 +18,7 @@
 #pragma once
 
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -27,6 +29,7 @@ namespace swingplate::testing {
 // The job stores the job tests run against.
 enum class StoreKind { kSqlite, kPostgres };
 std::string StoreName(const ::testing::TestParamInfo<StoreKind>& info);
+void PrintTo(StoreKind kind, std::ostream* os);  // for gtest: "Sqlite", "Postgres"
 
 class PostgresCluster {
  public:

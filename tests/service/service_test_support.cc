@@ -464,9 +464,13 @@ grpc::Status RawBidiOnce(const std::shared_ptr<grpc::Channel>& channel, const st
   return status;
 }
 
-int HealthStatus(const std::shared_ptr<grpc::Channel>& channel, grpc::Status* status) {
+namespace {
+
+// Health/Check with a serialized HealthCheckRequest: the serving status.
+int HealthCheck(const std::shared_ptr<grpc::Channel>& channel, const std::string& request,
+                grpc::Status* status) {
   std::string reply;
-  grpc::Status s = RawUnary(channel, "/grpc.health.v1.Health/Check", "", &reply);
+  grpc::Status s = RawUnary(channel, "/grpc.health.v1.Health/Check", request, &reply);
   if (status != nullptr) *status = s;
   if (!s.ok()) return -1;
   google::protobuf::UnknownFieldSet fields;
@@ -475,6 +479,18 @@ int HealthStatus(const std::shared_ptr<grpc::Channel>& channel, grpc::Status* st
     if (fields.field(i).number() == 1) return static_cast<int>(fields.field(i).varint());
   }
   return 0;  // UNKNOWN (the default value is not sent)
+}
+
+}  // namespace
+
+int HealthStatus(const std::shared_ptr<grpc::Channel>& channel, grpc::Status* status) {
+  return HealthCheck(channel, "", status);
+}
+
+int HealthStatusOf(const std::shared_ptr<grpc::Channel>& channel, const std::string& service) {
+  // HealthCheckRequest{service} (field 1, a string shorter than 128 bytes).
+  return HealthCheck(channel, std::string("\x0a", 1) + static_cast<char>(service.size()) + service,
+                     nullptr);
 }
 
 std::vector<std::string> ReflectedServices(const std::shared_ptr<grpc::Channel>& channel) {

@@ -157,6 +157,8 @@ grpc::Status RawBidiOnce(const std::shared_ptr<grpc::Channel>& channel, const st
 
 // grpc.health.v1.Health/Check for the whole server: 1 SERVING, 2 NOT_SERVING.
 int HealthStatus(const std::shared_ptr<grpc::Channel>& channel, grpc::Status* status = nullptr);
+// The same for one service name ("swingplate.v1.JobService").
+int HealthStatusOf(const std::shared_ptr<grpc::Channel>& channel, const std::string& service);
 // Service names listed by grpc.reflection.v1alpha.ServerReflection.
 std::vector<std::string> ReflectedServices(const std::shared_ptr<grpc::Channel>& channel);
 

@@ -207,6 +207,14 @@ Status PostgresJobStore::Connect() {
 }
 
 Status PostgresJobStore::Setup() {
+  // The database notices a server whose machine vanished within ~25 s (not
+  // the kernel default of 2 h), so its lock goes with it (ignored on a Unix
+  // socket, where a dead peer is noticed at once).
+  if (Status s = Exec("SET tcp_keepalives_idle = 10; SET tcp_keepalives_interval = 5; "
+                      "SET tcp_keepalives_count = 3");
+      !s.ok()) {
+    return s;
+  }
   const std::string lock = "SELECT pg_advisory_lock(" + std::to_string(kLockSpace) + ", " +
                            std::to_string(kMigrationLock) + ")";
   if (Status s = Exec(lock.c_str()); !s.ok()) return s;
@@ -276,6 +284,7 @@ Status PostgresJobStore::Failure(const PGresult* result) {
       Trimmed(result != nullptr ? PQresultErrorMessage(result) : PQerrorMessage(conn_)), secret_);
   const char* state = result != nullptr ? PQresultErrorField(result, PG_DIAG_SQLSTATE) : nullptr;
   const std::string code = state != nullptr ? state : "";
+  last_sqlstate_ = code;
   // No SQLSTATE (libpq's own error: the socket closed), class 08
   // (connection exception), 57P01..03 (the server shutting down or
   // starting): the database is away; the next call connects again.
@@ -301,6 +310,7 @@ Status PostgresJobStore::Exec(const char* sql) {
 
 Result<PostgresJobStore::Rows> PostgresJobStore::Query(const char* sql,
                                                        std::initializer_list<Param> params) {
+  last_sqlstate_.clear();
   if (Status s = Connect(); !s.ok()) return s;
   std::vector<const char*> values;
   std::vector<int> lengths, formats;
@@ -317,11 +327,6 @@ Result<PostgresJobStore::Rows> PostgresJobStore::Query(const char* sql,
   Status failure = Failure(result);
   PQclear(result);
   return failure;
-}
-
-Status PostgresJobStore::Abandon(const Status& why) {
-  if (!broken_) (void)Exec("ROLLBACK");
-  return why;
 }
 
 bool PostgresJobStore::RetryOnNewConnection(int* attempts) {
@@ -399,41 +404,34 @@ Result<uint64_t> PostgresJobStore::AddResult(const v1::Job& job, const v1::Point
   return arrival;
 }
 
-// Under the job row's lock (the UPDATE takes it): the arrival index is the
-// job's counter, so concurrent writers number their results without gaps; a
-// point stored before rolls everything back and answers its first arrival.
+// One statement, so one round trip and its own transaction: the UPDATE
+// takes the job row's lock and advances its arrival counter, so concurrent
+// writers number their results without gaps; a point stored before makes the
+// INSERT fail (unique_violation), which undoes the whole statement, and the
+// first arrival is answered.
 Result<uint64_t> PostgresJobStore::AddResultOnce(const v1::Job& job,
                                                  const v1::PointResult& result) {
-  if (Status s = Exec("BEGIN"); !s.ok()) return s;
   const std::string record = job.SerializeAsString();
   const std::string bytes = result.SerializeAsString();
   const int64_t index = static_cast<int64_t>(result.index());
-  Result<Rows> counted = Query(
-      "UPDATE jobs SET next_arrival = next_arrival + 1, state = $2, job = $3, "
-      "result_bytes = result_bytes + $4 WHERE job_id = $1 RETURNING (next_arrival - 1)::int8",
-      {Bytes(job.job_id()), State(job.state()), Bytes(record),
-       Int(static_cast<int64_t>(bytes.size()))});
-  if (!counted.ok()) return Abandon(counted.status());
-  if (counted->size() == 0) {
-    return Abandon(Status::NotFound("job database: no job " + job.job_id() + " to add to"));
+  Result<Rows> added = Query(
+      "WITH bump AS (UPDATE jobs SET next_arrival = next_arrival + 1, state = $3, job = $4, "
+      "result_bytes = result_bytes + $5 WHERE job_id = $1 RETURNING next_arrival - 1 AS arrival) "
+      "INSERT INTO results (job_id, point_index, arrival, result) "
+      "SELECT $1, $2, arrival, $6 FROM bump RETURNING arrival::int8",
+      {Bytes(job.job_id()), Int(index), State(job.state()), Bytes(record),
+       Int(static_cast<int64_t>(bytes.size())), Bytes(bytes)});
+  if (added.ok() && added->size() == 0) {
+    return Status::NotFound("job database: no job " + job.job_id() + " to add to");
   }
-  const int64_t arrival = counted->Int(0, 0);
-  Result<Rows> inserted = Query(
-      "INSERT INTO results (job_id, point_index, arrival, result) VALUES ($1, $2, $3, $4) "
-      "ON CONFLICT (job_id, point_index) DO NOTHING",
-      {Bytes(job.job_id()), Int(index), Int(arrival), Bytes(bytes)});
-  if (!inserted.ok()) return Abandon(inserted.status());
-  if (inserted->affected() == 0) {
-    (void)Abandon(Status::Ok());
-    Result<Rows> first = Query(
-        "SELECT arrival::int8 FROM results WHERE job_id = $1 AND "
-        "point_index = $2",
-        {Bytes(job.job_id()), Int(index)});
-    if (!first.ok()) return first.status();
-    return static_cast<uint64_t>(first->size() > 0 ? first->Int(0, 0) : 0);
-  }
-  if (Status s = Exec("COMMIT"); !s.ok()) return s;
-  return static_cast<uint64_t>(arrival);
+  if (added.ok()) return static_cast<uint64_t>(added->Int(0, 0));
+  if (last_sqlstate_ != "23505") return added.status();  // not unique_violation
+  Result<Rows> first =
+      Query("SELECT arrival::int8 FROM results WHERE job_id = $1 AND point_index = $2",
+            {Bytes(job.job_id()), Int(index)});
+  if (!first.ok()) return first.status();
+  if (first->size() == 0) return added.status();
+  return static_cast<uint64_t>(first->Int(0, 0));
 }
 
 Result<std::vector<StoredResult>> PostgresJobStore::ResultsByArrival(std::string_view job_id,

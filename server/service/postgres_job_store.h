@@ -102,8 +102,6 @@ class PostgresJobStore final : public JobStore {
   Status Exec(const char* sql) REQUIRES(mu_);
   Status Failure(const pg_result* result) REQUIRES(mu_);
   Status Migrate() REQUIRES(mu_);
-  // Rolls the open transaction back (unless the connection is gone); `why`.
-  Status Abandon(const Status& why) REQUIRES(mu_);
   Status TakeServerLock() REQUIRES(mu_);
   Status Unreachable(const std::string& why) const;
   Result<std::optional<StoredJob>> GetJobWhere(const char* condition,
@@ -118,6 +116,7 @@ class PostgresJobStore final : public JobStore {
   pg_conn* conn_ GUARDED_BY(mu_) = nullptr;
   bool broken_ GUARDED_BY(mu_) = false;  // the last statement lost the connection
   Status last_error_ GUARDED_BY(mu_);
+  std::string last_sqlstate_ GUARDED_BY(mu_);  // of the last failed statement
   Clock::time_point next_attempt_ GUARDED_BY(mu_){};
   Clock::duration backoff_ GUARDED_BY(mu_){};
 };

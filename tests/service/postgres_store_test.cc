@@ -87,7 +87,8 @@ TEST_F(PostgresStoreTest, ServersStartingTogetherOnAnEmptyDatabaseMigrateOnce) {
   std::vector<std::thread> threads;
   std::vector<Status> opened(kServers);
   for (int i = 0; i < kServers; ++i) {
-    threads.emplace_back([&, i] { opened[i] = service::PostgresJobStore::Open(Shared(uri_)).status(); });
+    threads.emplace_back(
+        [&, i] { opened[i] = service::PostgresJobStore::Open(Shared(uri_)).status(); });
   }
   for (std::thread& t : threads) t.join();
   for (const Status& s : opened) EXPECT_TRUE(s.ok()) << s.message();
@@ -95,6 +96,35 @@ TEST_F(PostgresStoreTest, ServersStartingTogetherOnAnEmptyDatabaseMigrateOnce) {
             service::PostgresJobStore::SchemaVersion());
   // Opened again: already at the version, nothing to do.
   EXPECT_TRUE(service::PostgresJobStore::Open(Shared(uri_)).ok());
+}
+
+// A point stored twice keeps the first (its arrival answered again), and
+// the next point's arrival follows without a gap: the failed second insert
+// left the job's counter and bytes as they were.
+TEST_F(PostgresStoreTest, APointStoredTwiceKeepsTheFirstWithoutAGap) {
+  Result<std::unique_ptr<service::PostgresJobStore>> store =
+      service::PostgresJobStore::Open(Shared(uri_));
+  ASSERT_TRUE(store.ok()) << store.status().message();
+  service::StoredJob job;
+  job.job.set_job_id("job-twice");
+  job.job.set_request_id("twice");
+  ASSERT_TRUE((*store)->CreateJob(job).ok());
+  v1::PointResult result;
+  result.set_index(7);
+  result.add_parameters()->set_value(1.5);
+  EXPECT_EQ((*store)->AddResult(job.job, result).value(), 0u);
+  const uint64_t bytes = (*store)->JobBytes("job-twice").value();
+  result.mutable_parameters(0)->set_value(2.5);  // a different second result
+  EXPECT_EQ((*store)->AddResult(job.job, result).value(), 0u);
+  EXPECT_EQ((*store)->JobBytes("job-twice").value(), bytes);
+  result.set_index(3);
+  EXPECT_EQ((*store)->AddResult(job.job, result).value(), 1u);
+  std::vector<service::StoredResult> stored =
+      (*store)->ResultsByArrival("job-twice", 0, 10).value();
+  ASSERT_EQ(stored.size(), 2u);
+  EXPECT_EQ(stored[0].result.index(), 7u);
+  EXPECT_EQ(stored[0].result.parameters(0).value(), 1.5);
+  EXPECT_EQ(stored[1].arrival, 1u);
 }
 
 TEST_F(PostgresStoreTest, ADatabaseOfANewerSchemaIsRefused) {
@@ -168,8 +198,8 @@ void ExpectUnreachable(const grpc::Status& s, const std::string& secret) {
 TEST_F(PostgresStoreTest, AnUnreachableDatabaseAnswersUnavailableAndSimulationsGoOn) {
   const std::string secret = "hunter2-" + cluster_->password();
   service::ServerOptions options = InProcessServer::Options();
-  options.db_path = "postgresql://swingplate:" + secret +
-                    "@%2Ftmp%2Fswingplate-no-such-socket-dir:5432/jobs";
+  options.db_path =
+      "postgresql://swingplate:" + secret + "@%2Ftmp%2Fswingplate-no-such-socket-dir:5432/jobs";
   InProcessServer server(options);
   v1::Job job;
   grpc::ClientContext submit;
@@ -243,7 +273,9 @@ TEST_F(PostgresStoreTest, TheDatabaseRestartingMidJobLosesAndDuplicatesNoPoint) 
   ASSERT_TRUE(server.jobs().SubmitJob(&submit, request, &job).ok());
   v1::Job before;
   ASSERT_TRUE(Eventually(
-      [&] { return GetJob(server.jobs(), job.job_id(), &before).ok() && before.progress().done() >= 5; },
+      [&] {
+        return GetJob(server.jobs(), job.job_id(), &before).ok() && before.progress().done() >= 5;
+      },
       true));
   ASSERT_TRUE(cluster_->Stop());
   ASSERT_LT(before.progress().done(), kPoints) << "the job ended before the database stopped";

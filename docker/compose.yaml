@@ -7,6 +7,11 @@
 #        sweep spread over them by the client's round robin
 #   docker compose -f docker/compose.yaml --profile scale up -d dashboard
 #        the browser dashboard beside the replicas: http://localhost:8080/
+#   SWINGPLATE_PG_PASSWORD=... docker compose -f docker/compose.yaml --profile postgres up -d
+#        one server whose jobs live in PostgreSQL (service "postgres", data on
+#        its own volume) on localhost:50052: jobs and results outlive the
+#        server's container. One server per database for now (a second one
+#        is refused): see docker/README.md, "Jobs in PostgreSQL".
 #
 # The replicas have fixed addresses on their own network so that the client's
 # target can list them (ipv4:A,B,C); they also share the network alias
@@ -78,6 +83,42 @@ services:
         ipv4_address: ${SWINGPLATE_SUBNET:-172.30.50}.13
         aliases: [swingplate-replicas]
 
+  # PostgreSQL for the job store (profile postgres). The password comes
+  # from the environment of `docker compose`, never from this file.
+  postgres:
+    image: postgres:15-bookworm
+    profiles: [postgres]
+    environment:
+      POSTGRES_USER: swingplate
+      POSTGRES_DB: swingplate
+      POSTGRES_PASSWORD: ${SWINGPLATE_PG_PASSWORD:?set SWINGPLATE_PG_PASSWORD}
+    volumes:
+      - postgres-data:/var/lib/postgresql/data
+    healthcheck:
+      test: ["CMD", "pg_isready", "-U", "swingplate", "-d", "swingplate"]
+      interval: 2s
+      retries: 30
+    networks: [database]
+    restart: unless-stopped
+
+  # A server on that database (libpq reads PGPASSWORD; the URI has none, so
+  # nothing secret is in its logs either way).
+  server-pg:
+    <<: *server
+    profiles: [postgres]
+    ports:
+      - "127.0.0.1:50052:50051"
+    environment:
+      SWINGPLATE_GRACE_S: "20"
+      SWINGPLATE_DRAIN_DELAY_S: "2"
+      SWINGPLATE_LOG_LEVEL: info
+      SWINGPLATE_ALLOW_UNAUTHENTICATED: "1"   # loopback only, as the server above
+      SWINGPLATE_DB: postgresql://swingplate@postgres:5432/swingplate
+      PGPASSWORD: ${SWINGPLATE_PG_PASSWORD:?set SWINGPLATE_PG_PASSWORD}
+    networks: [database]
+    depends_on:
+      postgres: {condition: service_healthy}
+
   # Figure 4 (5 curves x 25 stiffnesses) across the replicas; CSV on stdout.
   figure4:
     <<: *image
@@ -118,9 +159,11 @@ networks:
     ipam:
       config:
         - subnet: ${SWINGPLATE_SUBNET:-172.30.50}.0/24
+  database:
 
 volumes:
   swingplate-jobs:
   replica-1-jobs:
   replica-2-jobs:
   replica-3-jobs:
+  postgres-data:

@@ -18,6 +18,11 @@ case "${1:-}" in
     if [ -n "${SWINGPLATE_TOKEN_FILE:-}" ]; then
       set -- --token-file "${SWINGPLATE_TOKEN_FILE}" "$@"
     fi
+    # A postgresql:// SWINGPLATE_DB takes its password from the URI, from
+    # PGPASSWORD / PGPASSFILE (libpq), or from this file (a mounted Secret).
+    if [ -n "${SWINGPLATE_DB_PASSWORD_FILE:-}" ]; then
+      set -- --db-password-file "${SWINGPLATE_DB_PASSWORD_FILE}" "$@"
+    fi
     if [ "${SWINGPLATE_ALLOW_UNAUTHENTICATED:-0}" = 1 ]; then
       set -- --allow-unauthenticated "$@"
     fi

@@ -353,8 +353,12 @@ def compose():
     return yaml.safe_load(interpolate((DOCKER / "compose.yaml").read_text()))
 
 
+DATABASE_SERVICE = "postgres"  # the PostgreSQL job store of the compose profile "postgres"
+
+
 def runs_server(service):
-    return "command" not in service  # the image's entrypoint with no arguments starts the server
+    # The image's entrypoint with no arguments starts the server.
+    return "command" not in service and service.get("image") == IMAGE
 
 
 def runs_dashboard(service):
@@ -365,6 +369,9 @@ def test_compose_services_images_and_builds(compose, runtime_stage):
     services = compose["services"]
     assert "server" in services and runs_server(services["server"])
     for name, s in services.items():
+        if name == DATABASE_SERVICE:
+            assert s.get("image", "").startswith("postgres:15"), f"{name}: PostgreSQL 15, as tested"
+            continue
         assert s.get("image") == IMAGE, f"{name}: image"
         if "build" in s:
             context = (DOCKER / s["build"]["context"]).resolve()
@@ -382,6 +389,12 @@ def test_compose_services_images_and_builds(compose, runtime_stage):
                 env.get("SWINGPLATE_DRAIN_DELAY_S", image["env"]["SWINGPLATE_DRAIN_DELAY_S"]))
             grace = s.get("stop_grace_period", "10s")
             assert grace.endswith("s") and float(grace[:-1]) > drain, f"{name}: stop_grace_period <= {drain} s"
+            if env.get("SWINGPLATE_DB", "").startswith("postgresql://"):
+                assert "@" + DATABASE_SERVICE + ":" in env["SWINGPLATE_DB"], f"{name}: the compose database"
+                assert ":" not in env["SWINGPLATE_DB"].split("//")[1].split("@")[0], \
+                    f"{name}: no password in the URI"
+                assert s["depends_on"][DATABASE_SERVICE]["condition"] == "service_healthy", name
+                continue
             assert any(v.split(":")[1] == db_dir for v in s.get("volumes", [])), f"{name}: database volume"
 
 

@@ -82,7 +82,8 @@ void StorePointSqlite(benchmark::State& state) {
 BENCHMARK(StorePointSqlite)->Unit(benchmark::kMicrosecond);
 
 void StorePointPostgres(benchmark::State& state) {
-  static std::unique_ptr<service::PostgresJobStore> store = []() -> std::unique_ptr<service::PostgresJobStore> {
+  static std::unique_ptr<service::PostgresJobStore> store =
+      []() -> std::unique_ptr<service::PostgresJobStore> {
     testing::PostgresCluster* cluster = testing::PostgresCluster::Shared();
     if (cluster == nullptr) return nullptr;
     service::PostgresJobStore::Options options;

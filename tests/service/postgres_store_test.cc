@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "postgres_cluster.h"
@@ -62,6 +64,13 @@ TEST(DbTargetTest, PasswordsAreRedactedWhereverTheyAre) {
   EXPECT_EQ(service::RedactDbUri("postgresql://app:a@b@db/jobs"), "postgresql://app:***@db/jobs");
   EXPECT_EQ(service::RedactDbUri("postgresql://app@db/jobs"), "postgresql://app@db/jobs");
   EXPECT_EQ(service::Scrub("failed for s3cret and s3cret", "s3cret"), "failed for *** and ***");
+}
+
+TEST(DbTargetTest, ASqlitePrefixedPathIsTheServersFile) {
+  TempDir dir;
+  ChildServer server({"--db", "sqlite:" + dir.File("prefixed.sqlite")});
+  ASSERT_GT(server.port(), 0);
+  EXPECT_TRUE(std::filesystem::exists(dir.File("prefixed.sqlite")));
 }
 
 class PostgresStoreTest : public ::testing::Test {
@@ -160,6 +169,17 @@ TEST_F(PostgresStoreTest, ASecondServerIsRefusedAndNoLogShowsThePassword) {
   EXPECT_NE(logged.stderr_text.find("listening"), std::string::npos) << logged.stderr_text;
   EXPECT_NE(logged.stderr_text.find("swingplate:***@"), std::string::npos) << logged.stderr_text;
   EXPECT_EQ(logged.stderr_text.find(cluster_->password()), std::string::npos);
+}
+
+TEST_F(PostgresStoreTest, APasswordFromAFileConnectsAndIsNotLogged) {
+  TempDir dir;
+  std::ofstream(dir.File("pw")) << cluster_->password() << "\n";
+  const std::string database = uri_.substr(uri_.rfind('/') + 1);
+  const ServerExit run = RunServerToExit(
+      {"--db", cluster_->Uri(database, false), "--db-password-file", dir.File("pw")}, seconds(2));
+  EXPECT_NE(run.stderr_text.find("job database migrated"), std::string::npos) << run.stderr_text;
+  EXPECT_EQ(run.stderr_text.find("unreachable"), std::string::npos) << run.stderr_text;
+  EXPECT_EQ(run.stderr_text.find(cluster_->password()), std::string::npos);
 }
 
 // Polls `probe` until it returns `want` (the monitor looks once a second).

@@ -98,6 +98,7 @@ struct JobManager::RunningJob {
   std::string error GUARDED_BY(mu);
   bool cancelled GUARDED_BY(mu) = false;
   bool paused GUARDED_BY(mu) = false;
+  bool database_away GUARDED_BY(mu) = false;  // paused: a point could not be stored
 };
 
 JobManager::JobManager(JobStore* store, const ServiceEnvironment* env, JobRetention retention)
@@ -391,6 +392,7 @@ void JobManager::RunJobPoint(const std::shared_ptr<RunningJob>& job, uint64_t in
         // (ResumeUnfinished); this point runs again then.
         --job->done;
         job->paused = true;
+        job->database_away = true;
         database_away = true;
       } else {
         s = FromStore(stored.status());
@@ -430,12 +432,18 @@ void JobManager::Finished(const std::shared_ptr<RunningJob>& job, bool stopped) 
       }
     }
   }
+  bool resume = false;
+  {
+    MutexLock lock(&job->mu);
+    resume = job->database_away;
+  }
   {
     MutexLock lock(&mu_);
     auto it = running_.find(job_id);
     if (it != running_.end() && it->second == job) running_.erase(it);
     retention_due_ = true;
   }
+  if (resume) resume_wanted_.store(true);  // once the store answers again
   housekeeping_cv_.NotifyAll();
   {
     MutexLock lock(&job->mu);
@@ -486,15 +494,27 @@ grpc::Status JobManager::Cancel(const std::string& job_id, v1::Job* out) {
 
 Status JobManager::ResumeUnfinished() {
   Result<std::vector<StoredJob>> jobs = store_->UnfinishedJobs();
-  if (!jobs.ok()) return jobs.status();
+  if (!jobs.ok()) {
+    resume_wanted_.store(true);
+    return jobs.status();
+  }
   for (const StoredJob& job : *jobs) {
+    if (IsRunning(job.job.job_id())) continue;
     Log(LogLevel::kInfo, "job resumed",
         {{"job_id", job.job.job_id()},
          {"done", std::to_string(job.job.progress().done())},
          {"total", std::to_string(job.job.progress().total())}});
-    if (Status s = Start(job); !s.ok()) return s;
+    if (Status s = Start(job); !s.ok()) {
+      resume_wanted_.store(true);
+      return s;
+    }
   }
   return Status::Ok();
+}
+
+Status JobManager::ResumeIfWanted() {
+  if (!resume_wanted_.exchange(false)) return Status::Ok();
+  return ResumeUnfinished();
 }
 
 void JobManager::Pause() {

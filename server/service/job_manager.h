@@ -30,6 +30,7 @@
 
 #include <grpcpp/support/status.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -64,10 +65,13 @@ class JobManager {
   grpc::Status Cancel(const std::string& job_id, v1::Job* job);
 
   // Restarts every unfinished job found in the store that is not running
-  // here: at start, and when the database answers again after an outage (a
-  // job whose point could not be stored then ended here, but is still
-  // RUNNING in the store: it resumes, its stored points kept).
+  // here (at start). When it fails (the database away), or a job paused
+  // because its point could not be stored (the database away: it ended
+  // here but is still RUNNING in the store), ResumeIfWanted() does it again.
   Status ResumeUnfinished();
+  // ResumeUnfinished() if one is due (above); called whenever the store
+  // answers (store_monitor.h).
+  Status ResumeIfWanted();
   // Stops all running points; the jobs stay unfinished in the store.
   void Pause();
 
@@ -118,6 +122,7 @@ class JobManager {
   uint64_t next_token_ GUARDED_BY(mu_) = 1;
   CondVar housekeeping_cv_;                    // with mu_: paused_, running_ or retention_due_
   bool retention_due_ GUARDED_BY(mu_) = true;  // a job ended since the last pass (or start)
+  std::atomic<bool> resume_wanted_{false};     // ResumeUnfinished failed, or a job paused
   Mutex housekeeper_mu_;                       // joins the thread once
   std::thread housekeeper_;                    // last: started when the rest exists
 };

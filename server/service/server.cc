@@ -183,16 +183,17 @@ Result<std::unique_ptr<SwingplateServer>> SwingplateServer::Start(const ServerOp
     }
     return Status::FailedPrecondition(why);
   }
-  JobManager* jobs = s->jobs_.get();
-  auto resume = [jobs] {
-    if (Status resumed = jobs->ResumeUnfinished(); !resumed.ok()) {
-      Log(LogLevel::kError, "jobs not resumed", {{"error", resumed.message()}});
-    }
-  };
-  resume();
+  if (Status resumed = s->jobs_->ResumeUnfinished(); !resumed.ok()) {
+    Log(LogLevel::kError, "jobs not resumed", {{"error", resumed.message()}});
+  }
   s->health_->SetAllServing(true);
+  JobManager* jobs = s->jobs_.get();
   s->store_monitor_ =
-      std::make_unique<StoreMonitor>(s->store_.get(), s->health_.get(), kJobServiceName, resume);
+      std::make_unique<StoreMonitor>(s->store_.get(), s->health_.get(), kJobServiceName, [jobs] {
+        if (Status resumed = jobs->ResumeIfWanted(); !resumed.ok()) {
+          Log(LogLevel::kError, "jobs not resumed", {{"error", resumed.message()}});
+        }
+      });
   Log(LogLevel::kInfo, "listening",
       {{"address", options.listen},
        {"port", std::to_string(s->port_)},

@@ -7,11 +7,11 @@
 namespace swingplate::service {
 
 StoreMonitor::StoreMonitor(JobStore* store, HealthService* health, const char* health_name,
-                           std::function<void()> on_back, std::chrono::milliseconds period)
+                           std::function<void()> on_answer, std::chrono::milliseconds period)
     : store_(store),
       health_(health),
       name_(health_name),
-      on_back_(std::move(on_back)),
+      on_answer_(std::move(on_answer)),
       period_(period) {
   thread_ = std::thread([this] { Loop(); });
 }
@@ -38,11 +38,11 @@ void StoreMonitor::Loop() {
       health_->SetServing(name_, serving);
       if (serving) {
         Log(LogLevel::kInfo, "job database answers again", {});
-        if (on_back_) on_back_();
       } else {
         Log(LogLevel::kWarning, "job database unusable", {{"error", ping.message()}});
       }
     }
+    if (ping.ok() && on_answer_) on_answer_();
     mu_.Lock();
     cv_.WaitUntil(&mu_, std::chrono::steady_clock::now() + period_);
   }

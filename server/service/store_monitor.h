@@ -4,8 +4,8 @@
 // SERVING again once it does; the simulation service is not affected. The
 // ping also reconnects, so a replica that its readiness probe took out of a
 // load balancer, and that therefore gets no calls, comes back by itself.
-// `on_back` runs (on the monitor's thread) each time the database answers
-// again after it did not: the server resumes the jobs it could not.
+// `on_answer` runs (on the monitor's thread) after every ping the database
+// answers: the server resumes there the jobs it could not resume before.
 //
 // Thread safety: one thread of its own; the constructor and Stop() from the
 // server's controlling thread.
@@ -24,7 +24,7 @@ namespace swingplate::service {
 class StoreMonitor {
  public:
   StoreMonitor(JobStore* store, HealthService* health, const char* health_name,
-               std::function<void()> on_back,
+               std::function<void()> on_answer,
                std::chrono::milliseconds period = std::chrono::seconds(1));
   ~StoreMonitor();  // Stop()
   StoreMonitor(const StoreMonitor&) = delete;
@@ -38,7 +38,7 @@ class StoreMonitor {
   JobStore* const store_;
   HealthService* const health_;
   const char* const name_;
-  const std::function<void()> on_back_;
+  const std::function<void()> on_answer_;
   const std::chrono::milliseconds period_;
   Mutex mu_;
   CondVar cv_;

@@ -3,8 +3,9 @@
 // password), servers starting together migrate the schema once, a newer
 // schema and a second server are refused, an unreachable database answers
 // UNAVAILABLE with the job service NOT_SERVING while simulations go on, and
-// the server reconnects when the database comes back. (What every store does
-// is tested over both stores: jobs, retention and damaged-rows tests.)
+// the server reconnects when the database comes back (and resumes the jobs
+// it could not). What every store does is tested over both stores: the jobs,
+// retention and damaged-rows tests.
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -313,6 +314,37 @@ TEST_F(PostgresStoreTest, TheDatabaseRestartingMidJobLosesAndDuplicatesNoPoint) 
   ASSERT_TRUE(server.jobs().GetJobResults(&context, fetch, &page).ok());
   ASSERT_EQ(page.results_size(), static_cast<int>(kPoints));
   for (uint32_t i = 0; i < kPoints; ++i) EXPECT_EQ(page.results(i).index(), i);
+}
+
+// A server that starts while the database is down serves simulations, and
+// once the database is up resumes the unfinished job a previous server left.
+TEST_F(PostgresStoreTest, AServerStartedWhileTheDatabaseIsDownResumesJobsWhenItIsUp) {
+  service::ServerOptions options = InProcessServer::Options();
+  options.db_path = uri_;
+  v1::SubmitJobRequest request;
+  request.set_request_id("left");
+  *request.mutable_sweep() = LinearSweep(ScenarioMessage(0.05), "stiffness", 1e8, 6e8, 100);
+  v1::Job job;
+  {
+    InProcessServer first(options);
+    grpc::ClientContext submit;
+    ASSERT_TRUE(first.jobs().SubmitJob(&submit, request, &job).ok());
+  }  // shut down: the job stays RUNNING in the database
+  ASSERT_EQ(PostgresCluster::Exec(
+                uri_, "SELECT 1 FROM jobs WHERE state = " + std::to_string(v1::JOB_STATE_RUNNING)),
+            1)
+      << "the job ended before its server did";
+  ASSERT_TRUE(cluster_->Stop());
+  InProcessServer second(options);
+  auto channel = second.stubs().channel;
+  EXPECT_EQ(HealthStatusOf(channel, kSimulationService), kServing);
+  v1::Job read;
+  ExpectUnreachable(GetJob(second.jobs(), job.job_id(), &read), cluster_->password());
+  ASSERT_TRUE(cluster_->Start());
+  ASSERT_TRUE(Eventually([&] { return GetJob(second.jobs(), job.job_id(), &read).ok(); }, true));
+  read = PollUntilJobEnds(second.jobs(), read, seconds(60));
+  EXPECT_EQ(read.state(), v1::JOB_STATE_SUCCEEDED) << read.error();
+  EXPECT_EQ(read.progress().done(), 100u);
 }
 
 }  // namespace

@@ -98,6 +98,7 @@ struct JobManager::RunningJob {
   std::string error GUARDED_BY(mu);
   bool cancelled GUARDED_BY(mu) = false;
   bool paused GUARDED_BY(mu) = false;
+  bool database_away GUARDED_BY(mu) = false;  // paused: a point could not be stored
 };
 
 JobManager::JobManager(JobStore* store, const ServiceEnvironment* env, JobRetention retention)
@@ -335,6 +336,9 @@ Status JobManager::Start(const StoredJob& stored) {
   {
     MutexLock lock(&mu_);
     if (paused_) return Status::Ok();  // stays RUNNING in the store; resumes next start
+    // Resumed while it runs (ResumeUnfinished after the database came back,
+    // racing with Submit): it runs once.
+    if (running_.count(job.job_id()) > 0) return Status::Ok();
     running_[job.job_id()] = running;
   }
   housekeeping_cv_.NotifyAll();  // a new deadline
@@ -359,6 +363,7 @@ void JobManager::RunJobPoint(const std::shared_ptr<RunningJob>& job, uint64_t in
   if (job->stop.load() && result.summary().status() == v1::RUN_STATUS_CANCELLED) return;
   std::string job_id;
   std::shared_ptr<TaskWindow> window;
+  bool database_away = false;
   {
     MutexLock lock(&job->mu);
     job_id = job->job.job_id();
@@ -379,12 +384,23 @@ void JobManager::RunJobPoint(const std::shared_ptr<RunningJob>& job, uint64_t in
       ++job->done;
       *job->job.mutable_progress() = job->clock.Make(job->done);
       Result<uint64_t> stored = store_->AddResult(job->job, result);
-      if (!stored.ok()) s = FromStore(stored.status());
-      if (stored.ok()) job->stored += bytes;
+      if (stored.ok()) {
+        job->stored += bytes;
+      } else if (stored.status().code() == StatusCode::kUnavailable) {
+        // The database is away: the job pauses here (it stays RUNNING in
+        // the store) and resumes when the database answers again
+        // (ResumeUnfinished); this point runs again then.
+        --job->done;
+        job->paused = true;
+        job->database_away = true;
+        database_away = true;
+      } else {
+        s = FromStore(stored.status());
+      }
     }
     if (!s.ok() && job->error.empty()) job->error = s.error_message();
   }
-  if (!s.ok()) {
+  if (!s.ok() || database_away) {
     job->stop.store(true);
     if (window) window->Stop();
   }
@@ -416,12 +432,18 @@ void JobManager::Finished(const std::shared_ptr<RunningJob>& job, bool stopped) 
       }
     }
   }
+  bool resume = false;
+  {
+    MutexLock lock(&job->mu);
+    resume = job->database_away;
+  }
   {
     MutexLock lock(&mu_);
     auto it = running_.find(job_id);
     if (it != running_.end() && it->second == job) running_.erase(it);
     retention_due_ = true;
   }
+  if (resume) resume_wanted_.store(true);  // once the store answers again
   housekeeping_cv_.NotifyAll();
   {
     MutexLock lock(&job->mu);
@@ -472,15 +494,27 @@ grpc::Status JobManager::Cancel(const std::string& job_id, v1::Job* out) {
 
 Status JobManager::ResumeUnfinished() {
   Result<std::vector<StoredJob>> jobs = store_->UnfinishedJobs();
-  if (!jobs.ok()) return jobs.status();
+  if (!jobs.ok()) {
+    resume_wanted_.store(true);
+    return jobs.status();
+  }
   for (const StoredJob& job : *jobs) {
+    if (IsRunning(job.job.job_id())) continue;
     Log(LogLevel::kInfo, "job resumed",
         {{"job_id", job.job.job_id()},
          {"done", std::to_string(job.job.progress().done())},
          {"total", std::to_string(job.job.progress().total())}});
-    if (Status s = Start(job); !s.ok()) return s;
+    if (Status s = Start(job); !s.ok()) {
+      resume_wanted_.store(true);
+      return s;
+    }
   }
   return Status::Ok();
+}
+
+Status JobManager::ResumeIfWanted() {
+  if (!resume_wanted_.exchange(false)) return Status::Ok();
+  return ResumeUnfinished();
 }
 
 void JobManager::Pause() {

@@ -7,11 +7,15 @@
 
 #include "service/authenticator.h"
 #include "service/call_log.h"
+#include "service/db_target.h"
 #include "service/health_service.h"
 #include "service/job_service.h"
 #include "service/parse_failure_interceptor.h"
+#include "service/postgres_job_store.h"
 #include "service/reflection_service.h"
 #include "service/simulation_service.h"
+#include "service/sqlite_job_store.h"
+#include "service/store_monitor.h"
 #include "service/stream_slots.h"
 #include "text/pem.h"
 
@@ -61,6 +65,28 @@ Result<std::shared_ptr<grpc::ServerCredentials>> Credentials(const ServerOptions
   return grpc::SslServerCredentials(ssl);
 }
 
+Result<std::unique_ptr<JobStore>> OpenJobStore(const DbTarget& db,
+                                               const std::string& password_file) {
+  if (db.kind == DbTarget::Kind::kSqlite) {
+    if (!password_file.empty()) {
+      return Status::InvalidArgument("db_password_file", "is for a postgresql:// --db only");
+    }
+    Result<std::unique_ptr<SqliteJobStore>> sqlite = SqliteJobStore::Open(db.location);
+    if (!sqlite.ok()) return sqlite.status();
+    return std::unique_ptr<JobStore>(std::move(sqlite).value());
+  }
+  PostgresJobStore::Options options;
+  options.uri = db.location;
+  if (!password_file.empty()) {
+    Result<std::string> password = ReadFile(password_file, "db_password_file");
+    if (!password.ok()) return password.status();
+    options.password = password->substr(0, password->find_first_of("\r\n"));
+  }
+  Result<std::unique_ptr<PostgresJobStore>> pg = PostgresJobStore::Open(std::move(options));
+  if (!pg.ok()) return pg.status();
+  return std::unique_ptr<JobStore>(std::move(pg).value());
+}
+
 // For the "listening" log line.
 std::string AuthMode(const ServerOptions& options) {
   std::string mode;
@@ -89,7 +115,9 @@ Result<std::unique_ptr<SwingplateServer>> SwingplateServer::Start(const ServerOp
 
   std::unique_ptr<SwingplateServer> s(new SwingplateServer());
   s->auth_ = std::move(auth).value();
-  Result<std::unique_ptr<SqliteJobStore>> store = SqliteJobStore::Open(options.db_path);
+  Result<DbTarget> db = ParseDbTarget(options.db_path);
+  if (!db.ok()) return db.status();
+  Result<std::unique_ptr<JobStore>> store = OpenJobStore(*db, options.db_password_file);
   if (!store.ok()) return store.status();
   s->store_ = std::move(store).value();
   s->pool_ = std::make_unique<WorkerPool>(options.threads);
@@ -159,11 +187,18 @@ Result<std::unique_ptr<SwingplateServer>> SwingplateServer::Start(const ServerOp
     Log(LogLevel::kError, "jobs not resumed", {{"error", resumed.message()}});
   }
   s->health_->SetAllServing(true);
+  JobManager* jobs = s->jobs_.get();
+  s->store_monitor_ =
+      std::make_unique<StoreMonitor>(s->store_.get(), s->health_.get(), kJobServiceName, [jobs] {
+        if (Status resumed = jobs->ResumeIfWanted(); !resumed.ok()) {
+          Log(LogLevel::kError, "jobs not resumed", {{"error", resumed.message()}});
+        }
+      });
   Log(LogLevel::kInfo, "listening",
       {{"address", options.listen},
        {"port", std::to_string(s->port_)},
        {"threads", std::to_string(s->pool_->size())},
-       {"db", options.db_path},
+       {"db", db->shown},
        {"tls", options.tls_cert_file.empty() ? "off" : "on"},
        {"auth", AuthMode(options)}});
   return s;
@@ -173,6 +208,7 @@ void SwingplateServer::Shutdown(std::chrono::milliseconds grace,
                                 std::chrono::milliseconds drain_delay) {
   if (shut_down_) return;
   shut_down_ = true;
+  if (store_monitor_) store_monitor_->Stop();
   Log(LogLevel::kInfo, "draining",
       {{"grace_ms", std::to_string(grace.count())},
        {"drain_delay_ms", std::to_string(drain_delay.count())}});

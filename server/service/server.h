@@ -1,5 +1,5 @@
 // SwingplateServer: the whole gRPC server wired together: worker pool, job
-// store (SQLite file) and job manager, SimulationService and JobService,
+// store (a SQLite file or a PostgreSQL database) and job manager, SimulationService and JobService,
 // grpc.health.v1 (service/health_service.h: "" and one name per service),
 // server reflection v1 and v1alpha (service/reflection_service.h), optional TLS,
 // authentication (service/authenticator.h). The binary's
@@ -7,7 +7,9 @@
 // in-process on port 0.
 //
 // Health: every name NOT_SERVING until the server listens, then SERVING;
-// a component may set its own service's name later (health()).
+// a component may set its own service's name later (health()); the job
+// service's is NOT_SERVING while its database cannot be reached
+// (store_monitor.h).
 //
 // Shutdown (SIGTERM in the binary): health turns NOT_SERVING (for an optional
 // drain delay the server still accepts calls), running jobs are
@@ -27,8 +29,8 @@
 #include <vector>
 
 #include "service/job_manager.h"
+#include "service/job_store.h"
 #include "service/service_environment.h"
-#include "service/sqlite_job_store.h"
 #include "service/worker_pool.h"
 #include "status/status.h"
 
@@ -37,7 +39,11 @@ namespace swingplate::service {
 struct ServerOptions {
   std::string listen = "127.0.0.1:50051";  // host:port; port 0 picks a free port
   unsigned threads = 0;                    // workers; 0 = the CPUs this process may use
+  // The job store (db_target.h): a SQLite file (PATH or sqlite:PATH) or a
+  // PostgreSQL URI (postgresql://...); db_password_file, if set, holds the
+  // PostgreSQL password (first line), instead of the URI or PGPASSFILE.
   std::string db_path = "swingplate-jobs.sqlite";
+  std::string db_password_file;
   ServiceLimits limits;
   JobRetention job_retention;
   std::string tls_cert_file;  // PEM; both or neither
@@ -66,6 +72,7 @@ class StreamSlots;
 class JobServiceImpl;
 class HealthService;
 class ReflectionDatabase;
+class StoreMonitor;
 
 // The health names of the two services (their full proto names).
 extern const char* const kSimulationServiceName;
@@ -93,7 +100,7 @@ class SwingplateServer {
   SwingplateServer() = default;
 
   std::unique_ptr<Authenticator> auth_;
-  std::unique_ptr<SqliteJobStore> store_;
+  std::unique_ptr<JobStore> store_;
   std::unique_ptr<WorkerPool> pool_;
   std::unique_ptr<WorkerPool> control_;
   std::unique_ptr<WorkerPool> writer_;
@@ -107,6 +114,7 @@ class SwingplateServer {
   std::unique_ptr<grpc::Service> reflection_v1_;
   std::unique_ptr<grpc::Service> reflection_v1alpha_;
   std::unique_ptr<grpc::Server> server_;
+  std::unique_ptr<StoreMonitor> store_monitor_;  // the job service's health follows the store
   int port_ = 0;
   bool shut_down_ = false;
 };

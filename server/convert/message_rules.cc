@@ -91,6 +91,8 @@ void CheckMessageRules(const v1::Scenario& message, ProblemList* problems_out) {
   for (int k = 0; k < 3; ++k)
     CheckExclusiveDamping(*links[k], "model.link" + std::to_string(k + 1) + ".", &problems);
 
+  CheckEnum(model.friction_law().kind(), v1::FrictionLawKind_IsValid, "model.friction_law.kind",
+            &problems);
   const v1::SolverOptions& solver = message.solver();
   CheckEnum(solver.friction_method(), v1::FrictionMethod_IsValid, "solver.friction_method",
             &problems);

@@ -33,6 +33,9 @@ constexpr Range kPositiveRelative{0.0, kInf, true, false};
 constexpr Range kNonNegativeRelative{0.0, kInf, false, false};
 constexpr Range kBelowRightAngle{-90.0, 90.0, true, true};  // |angle| < 90 deg
 constexpr Range kStep{0.0, 0.1, true, false};               // (0, 0.1] s
+constexpr Range kStaticRatio{1.0, 100.0, false, false};     // mu_s / mu_d
+// v_s: far beyond any swing's rate, and its default v_t = 1.5 v_s stays bounded.
+constexpr Range kStictionVelocity{0.0, 1000.0, true, false};
 
 std::vector<ParameterSpec> BuildSpecs() {
   std::vector<ParameterSpec> t;
@@ -109,6 +112,15 @@ std::vector<ParameterSpec> BuildSpecs() {
         "M" + n + "0: friction torque of hinge " + hinge_place[j - 1] +
             " (overrides model.friction_torque_nm)");
   }
+
+  add("model.friction_law.static_ratio", "1", kStaticRatio,
+      "mu_s / mu_d of the regularised law: the static friction arm and preload are this times "
+      "r_j and M_j0");
+  add("model.friction_law.stiction_velocity_rad_s", "rad/s", kStictionVelocity,
+      "v_s of the regularised law: relative hinge rate at which the static value is reached");
+  add("model.friction_law.transition_velocity_rad_s", "rad/s", kPositiveRelative,
+      "v_t of the regularised law: rate from which the dynamic value holds; must be >= "
+      "stiction_velocity_rad_s (default 1.5 times it)");
 
   add("initial.equilibrium.phi1_deg", "deg", kBelowRightAngle,
       "phi1(0) of the static equilibrium; |phi1| < 90");

@@ -86,6 +86,17 @@ Parameters ResolveParameters(const v1::Model& m, Preset preset) {
       p.hinges[j].friction_torque = hinges[j]->friction_torque_nm();
   }
 
+  const v1::FrictionLaw& law = m.friction_law();
+  FrictionLawParameters& f = p.friction_law;
+  f.kind = law.kind() == v1::FRICTION_LAW_REGULARISED ? FrictionLawKind::kRegularised
+                                                      : FrictionLawKind::kKineticCoulomb;
+  if (law.has_static_ratio()) f.static_ratio = law.static_ratio();
+  if (law.has_stiction_velocity_rad_s()) {
+    f.stiction_velocity = law.stiction_velocity_rad_s();
+    f.transition_velocity = 1.5 * f.stiction_velocity;  // Adams' default ratio
+  }
+  if (law.has_transition_velocity_rad_s()) f.transition_velocity = law.transition_velocity_rad_s();
+
   // 4. design variant.
   ApplyDesignVariant(&p, m.delta_l_m(), m.delta_b_m());
 
@@ -239,6 +250,14 @@ v1::Scenario ToMessage(const Scenario& scenario, std::string_view label) {
     hinges[j]->set_friction_radius_m(p.hinges[j].friction_radius);
     hinges[j]->set_friction_torque_nm(p.hinges[j].friction_torque);
   }
+
+  const FrictionLawParameters& f = p.friction_law;
+  v1::FrictionLaw& law = *m.mutable_friction_law();
+  law.set_kind(f.kind == FrictionLawKind::kRegularised ? v1::FRICTION_LAW_REGULARISED
+                                                       : v1::FRICTION_LAW_KINETIC_COULOMB);
+  law.set_static_ratio(f.static_ratio);
+  law.set_stiction_velocity_rad_s(f.stiction_velocity);
+  law.set_transition_velocity_rad_s(f.transition_velocity);
 
   const InitialCondition& ic = scenario.initial;
   if (ic.kind == InitialCondition::Kind::kExplicit) {

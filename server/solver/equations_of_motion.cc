@@ -68,17 +68,24 @@ FrictionOutcome EquationsOfMotion::Evaluate(const State& y, State* dydt, bool co
   }
   eval_.signs = FrictionSigns(eval_.kinematics.theta_rate);
   if (eval_.signs != step_signs_) signs_changed_in_step_ = true;
-  const Vector6 start = eval_.signs.cwiseProduct(PredictedMagnitudes());
+  eval_.factors = FrictionFactors(law_, eval_.kinematics.theta_rate, eval_.signs);
+  const Vector6 start = eval_.factors.cwiseProduct(PredictedMagnitudes());
   // Hinge forces are read only from step-end evaluations (samples).
-  solver_.Solve(eval_.loads, eval_.signs, start, &eval_.friction, /*with_forces=*/step_end);
+  solver_.Solve(eval_.loads, eval_.factors, start, &eval_.friction, /*with_forces=*/step_end);
   ++evaluations_;
   iterations_ += eval_.friction.iterations;
   max_iterations_ = std::max(max_iterations_, eval_.friction.iterations);
   if (eval_.friction.outcome != FrictionOutcome::kConverged) return eval_.friction.outcome;
+  // The predicted quantity is the capacity r_j |F_j| + M_j0 = |M_j| / |g_j|
+  // (|g_j| = 1 under eq 11). Hinges at rest (g_j ~ 0) carry no information: keep M0.
   Vector6 magnitudes = eval_.friction.torques.cwiseAbs();
-  // Magnitudes of hinges at rest (sign 0) carry no information: keep M0.
   for (int j = 0; j < 6; ++j) {
-    if (eval_.signs[j] == 0.0) magnitudes[j] = law_.torque[j];
+    const double g = std::abs(eval_.factors[j]);
+    if (eval_.signs[j] == 0.0 || g < 1e-6) {
+      magnitudes[j] = law_.torque[j];
+    } else if (g != 1.0) {
+      magnitudes[j] /= g;
+    }
   }
   RecordMagnitudes(magnitudes);
   ++stage_;

@@ -39,7 +39,8 @@ struct Evaluation {
   Kinematics kinematics;
   AffineLoads loads;
   FrictionSolution friction;
-  Vector6 signs = Vector6::Zero();
+  Vector6 signs = Vector6::Zero();    // sgn(thetadot_j)
+  Vector6 factors = Vector6::Zero();  // g_j of the law (= signs for eq 11)
   Eigen::Vector3d qddot = Eigen::Vector3d::Zero();
 };
 

@@ -12,7 +12,38 @@ FrictionLaw FrictionLaw::FromParameters(const Parameters& p) {
     law.radius[j] = p.hinges[static_cast<size_t>(j)].friction_radius;
     law.torque[j] = p.hinges[static_cast<size_t>(j)].friction_torque;
   }
+  law.shape = p.friction_law;
   return law;
+}
+
+namespace {
+
+// Adams' STEP: h0 at x <= x0, h1 at x >= x1, the cubic h0 + (h1 - h0) u^2 (3 - 2u) between.
+double CubicStep(double x, double x0, double h0, double x1, double h1) {
+  if (x <= x0) return h0;
+  if (x >= x1) return h1;
+  const double u = (x - x0) / (x1 - x0);
+  return h0 + (h1 - h0) * u * u * (3.0 - 2.0 * u);
+}
+
+}  // namespace
+
+double RegularisedFactor(const FrictionLawParameters& shape, double rate) {
+  const double v = std::abs(rate), vs = shape.stiction_velocity;
+  // STEP(v, -v_s, -1, v_s, 1) written in x = v / v_s as x (3 - x^2) / 2 (exactly odd).
+  if (v < vs) {
+    const double x = rate / vs;
+    return shape.static_ratio * 0.5 * x * (3.0 - x * x);
+  }
+  const double sign = rate > 0 ? 1.0 : -1.0;
+  return sign * CubicStep(v, vs, shape.static_ratio, shape.transition_velocity, 1.0);
+}
+
+Vector6 FrictionFactors(const FrictionLaw& law, const Vector6& theta_rate, const Vector6& signs) {
+  if (law.shape.kind == FrictionLawKind::kKineticCoulomb) return signs;
+  Vector6 g;
+  for (int j = 0; j < 6; ++j) g[j] = RegularisedFactor(law.shape, theta_rate[j]);
+  return g;
 }
 
 Vector6 FrictionSigns(const Vector6& theta_rate) {

@@ -1,4 +1,5 @@
 // FrictionSolver: the implicit friction system of eqs 11-14 at one state.
+// (The regularised law replaces s_j below by its factor g_j, |g_j| <= mu_s / mu_d.)
 //
 // With the reactions affine in the torques, (N_j, T_j) = F_j(M) = f0_j + G_j M
 // (dynamics.h), the friction law eq 11 reads
@@ -37,11 +38,23 @@ struct FrictionSolution {
 struct FrictionLaw {
   Vector6 radius;  // r_j
   Vector6 torque;  // M_j0
+  FrictionLawParameters shape;
   static FrictionLaw FromParameters(const Parameters& p);
 };
 
 // sgn(thetadot_j) in {-1, 0, +1}.
 Vector6 FrictionSigns(const Vector6& theta_rate);
+
+// The factor g_j that multiplies the capacity r_j |F_j| + M_j0 in the law
+// (docs/model.md "Friction laws"): sgn(thetadot_j) for the paper's law (eq 11,
+// returned as `signs` itself), the smooth regularised g(thetadot_j) otherwise.
+// The friction system keeps the form M_j = g_j (r_j |F_j(M)| + M_j0) with g_j
+// fixed by the state, so both laws share one solver.
+Vector6 FrictionFactors(const FrictionLaw& law, const Vector6& theta_rate, const Vector6& signs);
+
+// The regularised g(v) of one hinge: an odd C1 curve through 0 reaching the
+// static ratio at |v| = v_s and 1 (dynamic) from |v| = v_t on (Adams' STEP).
+double RegularisedFactor(const FrictionLawParameters& shape, double rate);
 
 class FrictionSolver {
  public:

@@ -104,6 +104,17 @@ void ValidateParameters(const Parameters& p, ProblemList* problems) {
     Check(h.friction_torque, h.friction_torque >= 0, prefix + "friction_torque_nm",
           "must be >= 0 (M_j0 is a magnitude, eq 11)", problems);
   }
+  const FrictionLawParameters& f = p.friction_law;
+  Check(f.static_ratio, f.static_ratio >= 1.0 && f.static_ratio <= 100.0,
+        "model.friction_law.static_ratio", "must be in [1, 100] (mu_s >= mu_d)", problems);
+  const bool stiction_ok = std::isfinite(f.stiction_velocity) && f.stiction_velocity > 0 &&
+                           f.stiction_velocity <= 1000.0;
+  Check(f.stiction_velocity, stiction_ok, "model.friction_law.stiction_velocity_rad_s",
+        "must be in (0, 1000]", problems);
+  if (stiction_ok)
+    Check(f.transition_velocity, f.transition_velocity >= f.stiction_velocity,
+          "model.friction_law.transition_velocity_rad_s",
+          "must be >= model.friction_law.stiction_velocity_rad_s", problems);
 }
 
 Status ValidateParameters(const Parameters& p) {

@@ -41,6 +41,25 @@ struct HingeParameters {
   double friction_torque = 0.0;    // M_j0 [N m], >= 0
 };
 
+// Which friction law the six hinges follow (docs/model.md "Friction laws").
+enum class FrictionLawKind {
+  kKineticCoulomb,  // eq 11: M_j = (r_j |F_j| + M_j0) sgn(thetadot_j), the paper's law
+  // M_j = g(thetadot_j) (r_j |F_j| + M_j0) with a smooth g through zero
+  // (stiction band |thetadot| < v_s, static peak mu_s / mu_d, back to the
+  // dynamic value at v_t): the Adams-style regularised law.
+  kRegularised,
+};
+
+// The law's parameters. r_j and M_j0 (HingeParameters) are the dynamic
+// friction arm and preload (Adams: mu_d R_j and mu_d R_j F_preload); the
+// static ones are static_ratio times them.
+struct FrictionLawParameters {
+  FrictionLawKind kind = FrictionLawKind::kKineticCoulomb;
+  double static_ratio = 1.0;            // mu_s / mu_d, in [1, 100]
+  double stiction_velocity = 1e-3;      // v_s [rad/s], > 0
+  double transition_velocity = 1.5e-3;  // v_t [rad/s], >= v_s (Adams' default 1.5 v_s)
+};
+
 struct Parameters {
   std::array<LinkParameters, 3> links;
   double plate_mass = 3000.0;     // m4 [kg]
@@ -51,6 +70,7 @@ struct Parameters {
   double b4 = 0.5;                // normal to the plate, O2 to S4 [m]
   double gravity = 9.81;          // g [m/s^2] (reading 1: 9.81, not 9.80665)
   std::array<HingeParameters, 6> hinges;
+  FrictionLawParameters friction_law;
 
   // sum_k (J_k + m_k d_k^2) + m4 l1^2: the pendulum's equivalent inertia Je.
   double EquivalentInertia() const;

@@ -260,6 +260,7 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
     // swing's peak rate, with sign flips, held for 50 ms, is a stop.
     double peak_rate = 0.0;
     double creep_time = 0.0;
+    const bool kinetic_law = p.friction_law.kind == FrictionLawKind::kKineticCoulomb;
     Vector6 signs = eom.last().signs;
     double h = nominal_step;
     State y_next, k_next;
@@ -370,7 +371,9 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
 
       // End of a semicycle: phi1dot leaves the swing direction.
       peak_rate = std::max(peak_rate, std::abs(y[3]));
-      const bool creeping = std::abs(y[3]) < 0.01 * peak_rate && eom.SignsChangedInStep();
+      // (A regularised law has no sign chatter to detect: it creeps smoothly.)
+      const bool creeping =
+          kinetic_law && std::abs(y[3]) < 0.01 * peak_rate && eom.SignsChangedInStep();
       creep_time =
           creeping ? creep_time + step : (std::abs(y[3]) < 0.01 * peak_rate ? creep_time : 0.0);
       if (creep_time >= 0.05) {

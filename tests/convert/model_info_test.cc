@@ -49,9 +49,9 @@ TEST(ModelInfo, ListsEveryNumericScenarioFieldOnce) {
   const v1::ModelInfo info = BuildModelInfo();
   const auto by_field = ParametersByField(info);
   EXPECT_EQ(paths.size(), by_field.size());
-  EXPECT_EQ(
-      paths.size(),
-      70u);  // 8 model + 6 plate + 3 x 7 link + 6 x 2 hinge + 6 + 6 initial + 8 solver + 3 stop
+  EXPECT_EQ(paths.size(),
+            73u);  // 8 model + 6 plate + 3 x 7 link + 6 x 2 hinge + 3 friction law + 6 + 6 initial
+                   // + 8 solver + 3 stop
   for (const std::string& path : paths) {
     auto it = by_field.find(path);
     ASSERT_NE(it, by_field.end()) << path;
@@ -71,6 +71,9 @@ TEST(ModelInfo, DefaultsAreTheAsPrintedValues) {
   EXPECT_EQ(p.at("model.friction_radius_m").default_value(), 0.025);
   EXPECT_EQ(p.at("model.friction_torque_nm").default_value(), 0.0);
   EXPECT_EQ(p.at("model.gravity_m_s2").default_value(), 9.81);
+  EXPECT_EQ(p.at("model.friction_law.static_ratio").default_value(), 1.0);
+  EXPECT_EQ(p.at("model.friction_law.stiction_velocity_rad_s").default_value(), 1e-3);
+  EXPECT_EQ(p.at("model.friction_law.transition_velocity_rad_s").default_value(), 1.5e-3);
   EXPECT_EQ(p.at("model.delta_l_m").default_value(), 0.0);
   EXPECT_EQ(p.at("model.plate.mass_kg").default_value(), 3000.0);
   EXPECT_EQ(p.at("model.plate.inertia_kg_m2").default_value(), 1250.0);

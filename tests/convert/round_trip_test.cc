@@ -40,6 +40,13 @@ class RandomScenarios {
     if (Coin()) model.set_friction_torque_nm(Uniform(0.0, 100.0));
     if (Coin()) model.set_gravity_m_s2(Uniform(9.7, 9.9));
     if (Coin()) {
+      v1::FrictionLaw& f = *model.mutable_friction_law();
+      f.set_kind(Coin() ? v1::FRICTION_LAW_REGULARISED : v1::FRICTION_LAW_KINETIC_COULOMB);
+      if (Coin()) f.set_static_ratio(Uniform(1.0, 2.0));
+      if (Coin()) f.set_stiction_velocity_rad_s(Uniform(1e-4, 1e-2));
+      if (Coin()) f.set_transition_velocity_rad_s(Uniform(1e-2, 2e-2));
+    }
+    if (Coin()) {
       v1::Plate& p = *model.mutable_plate();
       if (Coin()) p.set_mass_kg(Uniform(1000, 4000));
       if (Coin()) p.set_inertia_kg_m2(Uniform(500, 2000));

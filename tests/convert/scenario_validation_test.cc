@@ -94,6 +94,17 @@ const InvalidCase kInvalidCases[] = {
     {"NegativeFrictionTorque", R"({"model": {"hinge5": {"friction_torque_nm": -100}}})",
      "model.hinge5.friction_torque_nm"},
     {"ZeroGravity", R"({"model": {"gravity_m_s2": 0}})", "model.gravity_m_s2"},
+    // The friction law (scenario.proto FrictionLaw): mu_s >= mu_d, v_t >= v_s.
+    {"StaticRatioBelowOne", R"({"model": {"friction_law": {"static_ratio": 0.9}}})",
+     "model.friction_law.static_ratio"},
+    {"ZeroStictionVelocity", R"({"model": {"friction_law": {"stiction_velocity_rad_s": 0}}})",
+     "model.friction_law.stiction_velocity_rad_s"},
+    {"TransitionBelowStiction",
+     R"({"model": {"friction_law": {"stiction_velocity_rad_s": 0.01,
+       "transition_velocity_rad_s": 0.005}}})",
+     "model.friction_law.transition_velocity_rad_s"},
+    {"UnknownFrictionLaw", R"({"model": {"friction_law": {"kind": 7}}})",
+     "model.friction_law.kind"},
     // Unsigned and enum fields out of range.
     {"ZeroFrictionIterations", R"({"solver": {"friction_max_iterations": 0}})",
      "solver.friction_max_iterations"},

@@ -67,6 +67,38 @@ struct MidSwing {
   }
 };
 
+// Issue 14 "Speed": a run of about 20 semicycles to rest per friction law
+// (the parallelogram, r = 0, M0 = 60 N m, mu_s / mu_d = 1.2, RK4 at h = 1e-3;
+// the paper's law cannot rest, it runs its 20 semicycles).
+void RunToRest(benchmark::State& state, FrictionLawKind law) {
+  Scenario s;
+  s.parameters = PresetParameters(Preset::kAsPrinted);
+  for (HingeParameters& h : s.parameters.hinges) h = {0.0, 60.0};  // r = 0, M0 = 60 N m
+  s.parameters.friction_law.kind = law;
+  s.parameters.friction_law.static_ratio = 1.2;
+  s.stop.kind = law == FrictionLawKind::kKineticCoulomb ? StopCondition::Kind::kSemicycles
+                                                        : StopCondition::Kind::kAtRest;
+  s.stop.semicycles = 20;
+  s.stop.max_time = 60.0;
+  double semicycles = 0, steps = 0, rest_time = 0;
+  for (auto _ : state) {
+    Result<Summary> out = Simulate(s);
+    benchmark::DoNotOptimize(out);
+    semicycles = double(out->semicycle_count);
+    steps = double(out->stats.steps);
+    rest_time = out->rest.time;
+  }
+  state.counters["semicycles"] = semicycles;
+  state.counters["steps"] = steps;
+  state.counters["rest_time_s"] = rest_time;
+}
+BENCHMARK_CAPTURE(RunToRest, kinetic_coulomb_20_semicycles, FrictionLawKind::kKineticCoulomb)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(RunToRest, regularised, FrictionLawKind::kRegularised)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(RunToRest, stick_slip, FrictionLawKind::kStickSlip)
+    ->Unit(benchmark::kMillisecond);
+
 void Kinematics_(benchmark::State& state) {
   const MidSwing m;
   Kinematics k;

@@ -88,8 +88,9 @@ Parameters ResolveParameters(const v1::Model& m, Preset preset) {
 
   const v1::FrictionLaw& law = m.friction_law();
   FrictionLawParameters& f = p.friction_law;
-  f.kind = law.kind() == v1::FRICTION_LAW_REGULARISED ? FrictionLawKind::kRegularised
-                                                      : FrictionLawKind::kKineticCoulomb;
+  f.kind = law.kind() == v1::FRICTION_LAW_REGULARISED  ? FrictionLawKind::kRegularised
+           : law.kind() == v1::FRICTION_LAW_STICK_SLIP ? FrictionLawKind::kStickSlip
+                                                       : FrictionLawKind::kKineticCoulomb;
   if (law.has_static_ratio()) f.static_ratio = law.static_ratio();
   if (law.has_stiction_velocity_rad_s()) {
     f.stiction_velocity = law.stiction_velocity_rad_s();
@@ -169,6 +170,9 @@ StopCondition ResolveStop(const v1::StopCondition& in) {
       break;
     case v1::STOP_FINAL_TIME:
       s.kind = StopCondition::Kind::kFinalTime;
+      break;
+    case v1::STOP_AT_REST:
+      s.kind = StopCondition::Kind::kAtRest;
       break;
     default:
       s.kind = StopCondition::Kind::kFirstSemicycle;
@@ -254,6 +258,7 @@ v1::Scenario ToMessage(const Scenario& scenario, std::string_view label) {
   const FrictionLawParameters& f = p.friction_law;
   v1::FrictionLaw& law = *m.mutable_friction_law();
   law.set_kind(f.kind == FrictionLawKind::kRegularised ? v1::FRICTION_LAW_REGULARISED
+               : f.kind == FrictionLawKind::kStickSlip ? v1::FRICTION_LAW_STICK_SLIP
                                                        : v1::FRICTION_LAW_KINETIC_COULOMB);
   law.set_static_ratio(f.static_ratio);
   law.set_stiction_velocity_rad_s(f.stiction_velocity);
@@ -307,6 +312,9 @@ v1::Scenario ToMessage(const Scenario& scenario, std::string_view label) {
       break;
     case StopCondition::Kind::kFinalTime:
       sm.set_kind(v1::STOP_FINAL_TIME);
+      break;
+    case StopCondition::Kind::kAtRest:
+      sm.set_kind(v1::STOP_AT_REST);
       break;
     case StopCondition::Kind::kFirstSemicycle:
       sm.set_kind(v1::STOP_FIRST_SEMICYCLE);

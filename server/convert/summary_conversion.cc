@@ -107,6 +107,23 @@ v1::Summary ToMessage(const Summary& summary) {
   constexpr int kMemberChannels[3] = {kN2, kN4, kN6};
   for (size_t k = 0; k < 3; ++k) Fill(summary.members[k], kMemberChannels[k], out.add_members());
   Fill(summary.stats, out.mutable_stats());
+  for (const SemicycleRecord& c : summary.semicycles) {
+    v1::Semicycle& m = *out.add_semicycles();
+    m.set_end_time_s(c.end_time);
+    m.set_end_phi1_deg(RadiansToDegrees(c.end_phi1));
+    m.set_friction_work_j(c.friction_work);
+    m.set_damping_work_j(c.damping_work);
+  }
+  out.set_semicycle_count(static_cast<uint64_t>(summary.semicycle_count));
+  const RestState& r = summary.rest;
+  v1::Rest& rest = *out.mutable_rest();
+  rest.set_at_rest(r.at_rest);
+  rest.set_time_s(r.time);
+  rest.set_phi1_deg(RadiansToDegrees(r.phi1));
+  rest.set_driving_torque_nm(r.driving_torque);
+  rest.set_static_capacity_nm(r.static_capacity);
+  rest.set_holding_margin_nm(r.holding_margin);
+  rest.set_absorbed_energy_j(r.absorbed_energy);
   return out;
 }
 

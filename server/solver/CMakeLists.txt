@@ -4,6 +4,7 @@ add_library(swingplate_solver STATIC
   dynamics.cc
   equilibrium.cc
   friction.cc
+  holding.cc
   equations_of_motion.cc
   integrators.cc
   kinematics.cc

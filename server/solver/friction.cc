@@ -40,7 +40,8 @@ double RegularisedFactor(const FrictionLawParameters& shape, double rate) {
 }
 
 Vector6 FrictionFactors(const FrictionLaw& law, const Vector6& theta_rate, const Vector6& signs) {
-  if (law.shape.kind == FrictionLawKind::kKineticCoulomb) return signs;
+  // Stick-slip slips by eq 11 (its static capacities act only at rest).
+  if (law.shape.kind != FrictionLawKind::kRegularised) return signs;
   Vector6 g;
   for (int j = 0; j < 6; ++j) g[j] = RegularisedFactor(law.shape, theta_rate[j]);
   return g;

@@ -48,6 +48,11 @@ enum class FrictionLawKind {
   // (stiction band |thetadot| < v_s, static peak mu_s / mu_d, back to the
   // dynamic value at v_t): the Adams-style regularised law.
   kRegularised,
+  // Slips by eq 11; where the plate stops (phi1dot reverses, or creeps with
+  // chattering signs) and the static capacities (static_ratio times the
+  // dynamic ones) can hold it (solver/holding.h), it sticks: the run records
+  // the rest state and ends there. Otherwise it slips on.
+  kStickSlip,
 };
 
 // The law's parameters. r_j and M_j0 (HingeParameters) are the dynamic

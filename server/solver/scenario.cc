@@ -59,9 +59,13 @@ void ValidateSolver(const SolverOptions& o, ProblemList* problems) {
   if (o.max_step_attempts < 1) problems->Add("solver.max_step_attempts", "must be >= 1");
 }
 
-void ValidateStop(const StopCondition& st, ProblemList* problems) {
+void ValidateStop(const StopCondition& st, FrictionLawKind s_law_kind, ProblemList* problems) {
   if (st.kind == StopCondition::Kind::kSemicycles && (st.semicycles < 1 || st.semicycles > 1000))
     problems->Add("stop.semicycles", "must be in 1..1000");
+  if (st.kind == StopCondition::Kind::kAtRest && s_law_kind == FrictionLawKind::kKineticCoulomb)
+    problems->Add("stop.kind",
+                  "STOP_AT_REST needs a friction law that can rest (model.friction_law.kind "
+                  "REGULARISED or STICK_SLIP); the paper's law ends in friction locking");
   if (st.kind == StopCondition::Kind::kFinalTime)
     Check(st.final_time, st.final_time > 0, "stop.final_time_s", "must be > 0", problems);
   Check(st.max_time, st.max_time > 0, "stop.max_time_s", "must be > 0", problems);
@@ -74,7 +78,7 @@ Status ValidateScenario(const Scenario& s) {
   ValidateParameters(s.parameters, &problems);
   ValidateInitial(s.initial, s.parameters.links[0].length, &problems);
   ValidateSolver(s.solver, &problems);
-  ValidateStop(s.stop, &problems);
+  ValidateStop(s.stop, s.parameters.friction_law.kind, &problems);
   return problems.ToStatus();
 }
 

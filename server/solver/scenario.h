@@ -79,6 +79,10 @@ struct StopCondition {
     kFirstSemicycle,  // phi1dot returns to 0 (the paper's tau)
     kSemicycles,      // after `semicycles` reversals of phi1dot
     kFinalTime,       // t = final_time
+    // Until the plate comes to rest (Summary::rest): stuck under the
+    // stick-slip law, or creeping inside the stiction band for
+    // kRestDwell under the regularised law.
+    kAtRest,
   };
   Kind kind = Kind::kFirstSemicycle;
   int semicycles = 1;

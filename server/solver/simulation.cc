@@ -9,6 +9,7 @@
 
 #include "solver/equations_of_motion.h"
 #include "solver/equilibrium.h"
+#include "solver/holding.h"
 #include "solver/integrators.h"
 #include "solver/member_force_analysis.h"
 #include "solver/stop_poll.h"
@@ -62,6 +63,9 @@ namespace {
 // |phi1 - phi1(0)| [rad] from which phi1dot = 0 ends the first semicycle
 // (0.0057 deg; the paper's runs that stop early have moved by degrees).
 constexpr double kSwingBegun = 1e-4;
+
+// The regularised law's rest: |phi1dot| inside the stiction band this long.
+constexpr double kRestDwell = 0.1;  // [s]
 
 // Collects the per-sample values the summary needs, within the measured
 // interval. The series live in per-thread buffers that keep their capacity
@@ -176,6 +180,21 @@ std::string DescribeFailure(FrictionOutcome o, const FrictionSolution& f, double
          " N m, contraction bound " + std::to_string(f.contraction_bound) + ")";
 }
 
+// Records the rest state at (t, y) with the holding test there; the kinetic
+// energy left is absorbed by the sticking hinges (added to the friction work,
+// so that T + V + W = E(0) still holds with T = 0).
+void EnterRest(const Parameters& p, double t, const State& y, double kinetic_energy,
+               RestState* rest) {
+  const HoldingTest h = EvaluateHolding(p, y.head<3>(), p.friction_law.static_ratio);
+  rest->at_rest = true;
+  rest->time = t;
+  rest->phi1 = y[0];
+  rest->driving_torque = h.driving_torque;
+  rest->static_capacity = h.static_capacity;
+  rest->holding_margin = h.margin;
+  rest->absorbed_energy = kinetic_energy;
+}
+
 }  // namespace
 
 Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
@@ -197,6 +216,12 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
   const bool adaptive = opt.integrator == IntegratorKind::kDormandPrince45;
   const double t_limit =
       stop.kind == StopCondition::Kind::kFinalTime ? stop.final_time : stop.max_time;
+  const FrictionLawKind law = p.friction_law.kind;
+  const bool stick_slip = law == FrictionLawKind::kStickSlip;
+  // Whether the static friction can hold the plate at y (stick-slip only).
+  const auto can_stick = [&](const State& at) {
+    return stick_slip && EvaluateHolding(p, at.head<3>(), p.friction_law.static_ratio).holds;
+  };
   const int reversals_wanted = stop.kind == StopCondition::Kind::kFirstSemicycle ? 1
                                : stop.kind == StopCondition::Kind::kSemicycles
                                    ? stop.semicycles
@@ -260,7 +285,19 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
     // swing's peak rate, with sign flips, held for 50 ms, is a stop.
     double peak_rate = 0.0;
     double creep_time = 0.0;
-    const bool kinetic_law = p.friction_law.kind == FrictionLawKind::kKineticCoulomb;
+    const bool kinetic_law = law != FrictionLawKind::kRegularised;
+    double band_time = 0.0;  // regularised law: time inside the stiction band
+    // Dissipated works at the last semicycle end (per-semicycle energies).
+    double friction_work_at_end = 0.0, damping_work_at_end = 0.0;
+    // Ends the run at rest at (when, at): status OK, whatever the stop kind
+    // (a held plate stays held: nothing in the model changes the loads).
+    const auto rest_at = [&](double when, const State& at) {
+      EnterRest(p, when, at, KineticEnergy(p, eom.last().kinematics, at.segment<3>(3)),
+                &summary.rest);
+      summary.status = RunStatus::kOk;
+      summary.message.clear();
+      summary.failure_time = 0.0;
+    };
     Vector6 signs = eom.last().signs;
     double h = nominal_step;
     State y_next, k_next;
@@ -340,6 +377,12 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
         summary.failure_time = t;
         break;
       }
+      if (!ok && failure == FrictionOutcome::kLocking && can_stick(y)) {
+        // Stick-slip: the kinetic system locks where the static friction holds.
+        eom.Evaluate(y, &k_next, false, true);  // the state's own kinematics for the energy
+        rest_at(t, y);
+        break;
+      }
       if (!ok) {
         if (adaptive && failure == FrictionOutcome::kConverged) {
           summary.status = RunStatus::kNonConvergence;
@@ -352,6 +395,7 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
         break;
       }
       const double phi1dot_prev = y[3], phi1_prev = y[0], phi1ddot_prev = k1[3];
+      const double friction_work_prev = y[6], damping_work_prev = y[7];
       const double previous_time = sample[kTime], previous_phi1 = sample[kPhi1];
       y = y_next;
       k1 = k_next;
@@ -376,6 +420,17 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
           kinetic_law && std::abs(y[3]) < 0.01 * peak_rate && eom.SignsChangedInStep();
       creep_time =
           creeping ? creep_time + step : (std::abs(y[3]) < 0.01 * peak_rate ? creep_time : 0.0);
+      if (creep_time >= 0.05 && can_stick(y)) {
+        rest_at(t, y);
+        break;
+      }
+      if (law == FrictionLawKind::kRegularised) {
+        band_time = std::abs(y[3]) < p.friction_law.stiction_velocity ? band_time + step : 0.0;
+        if (band_time >= kRestDwell && !summary.rest.at_rest) {
+          EnterRest(p, t, y, 0.0, &summary.rest);  // creeping, not stuck: nothing absorbed
+          if (stop.kind == StopCondition::Kind::kAtRest) break;
+        }
+      }
       if (creep_time >= 0.05) {
         const bool before_bottom = phi1_start != 0.0 && y[0] * phi1_start > 0.0;
         summary.status = RunStatus::kFrictionLocking;
@@ -409,6 +464,15 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
         const double phi1_end = hermite.Value(theta);
         summary.semicycle_end_times.push_back(t_end);
         summary.semicycle_end_phi1.push_back(phi1_end);
+        const double friction_work = friction_work_prev + theta * (y[6] - friction_work_prev);
+        const double damping_work = damping_work_prev + theta * (y[7] - damping_work_prev);
+        if (summary.semicycles.size() < kMaxRecordedSemicycles) {
+          summary.semicycles.push_back({t_end, phi1_end, friction_work - friction_work_at_end,
+                                        damping_work - damping_work_at_end});
+        }
+        ++summary.semicycle_count;
+        friction_work_at_end = friction_work;
+        damping_work_at_end = damping_work;
         if (sink) sink->OnEvent({Event::Kind::kSemicycleEnd, t_end, n, 0, phi1_end});
         if (reversals == 0) {
           summary.semicycle_complete = true;
@@ -431,6 +495,14 @@ Result<Summary> Simulate(const Scenario& scenario, SampleSink* sink) {
         }
         ++reversals;
         direction = -direction;
+        // Stick-slip: the plate is at rest here; it sticks if the static
+        // friction holds it, else it slips on (docs/model.md "Stick-slip").
+        State at_end = y;
+        at_end[0] = phi1_end;
+        if (can_stick(at_end)) {
+          rest_at(t_end, at_end);
+          break;
+        }
         if (reversals >= reversals_wanted || summary.status != RunStatus::kOk) break;
       }
       recorder.Add(sample, eom.SignsChangedInStep());

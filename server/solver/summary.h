@@ -80,6 +80,32 @@ struct SolverStatistics {
   double energy_balance_error = 0.0;  // max |E(t) + W(t) - E(0)| [J]
 };
 
+// One semicycle: from the previous reversal of phi1dot (or t = 0) to this one.
+struct SemicycleRecord {
+  double end_time = 0.0;       // [s]
+  double end_phi1 = 0.0;       // [rad]; |end_phi1| is the amplitude of the decay curve
+  double friction_work = 0.0;  // [J] dissipated by the six hinges over the semicycle
+  double damping_work = 0.0;   // [J] dissipated by the three dashpots
+};
+
+// Where the plate came to rest (docs/model.md "Stick-slip"), if it did.
+struct RestState {
+  bool at_rest = false;
+  double time = 0.0;  // [s]
+  double phi1 = 0.0;  // [rad]
+  // The holding test there (solver/holding.h), referred to phi1 [N m].
+  double driving_torque = 0.0;
+  double static_capacity = 0.0;
+  double holding_margin = 0.0;
+  // Kinetic energy left when the plate stuck (the members' residual motion),
+  // counted as dissipated by the sticking hinges [J].
+  double absorbed_energy = 0.0;
+};
+
+// The most semicycles a summary lists (stop.semicycles is at most 1000; a
+// run to a final time may reverse more often, the count says how often).
+inline constexpr size_t kMaxRecordedSemicycles = 1000;
+
 struct Summary {
   RunStatus status = RunStatus::kOk;
   std::string message;      // why, when status != kOk
@@ -99,6 +125,11 @@ struct Summary {
   double max_phi1_dot = 0.0;                // max |phi1dot| over the semicycle [rad/s]
   std::vector<double> semicycle_end_times;  // every reversal of phi1dot [s]
   std::vector<double> semicycle_end_phi1;   // [rad]
+  // The decay curve and the energy dissipated per semicycle (at most
+  // kMaxRecordedSemicycles entries; semicycle_count counts all).
+  std::vector<SemicycleRecord> semicycles;
+  long semicycle_count = 0;
+  RestState rest;
 
   // Channels kN1..kM6 (index channel - kForceChannelFirst).
   std::array<ForceStatistics, kForceChannelLast - kForceChannelFirst + 1> forces{};

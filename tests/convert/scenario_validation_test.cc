@@ -105,6 +105,7 @@ const InvalidCase kInvalidCases[] = {
      "model.friction_law.transition_velocity_rad_s"},
     {"UnknownFrictionLaw", R"({"model": {"friction_law": {"kind": 7}}})",
      "model.friction_law.kind"},
+    {"AtRestUnderThePapersLaw", R"({"stop": {"kind": "STOP_AT_REST"}})", "stop.kind"},
     // Unsigned and enum fields out of range.
     {"ZeroFrictionIterations", R"({"solver": {"friction_max_iterations": 0}})",
      "solver.friction_max_iterations"},

@@ -31,6 +31,9 @@ Summary KnownSummary() {
   s.max_phi1_dot = 1.4484;
   s.semicycle_end_times = {1.0159678, 2.04};
   s.semicycle_end_phi1 = {0.4088, -0.3};
+  s.semicycles = {{1.0159678, 0.4088, 602.8, 0.03}, {2.04, -0.3, 552.1, 0.001}};
+  s.semicycle_count = 2;
+  s.rest = {true, 13.1, -0.013, 385.3, 720.0, 334.7, 6.7e-5};
   for (int c = kForceChannelFirst; c <= kForceChannelLast; ++c) {
     ForceStatistics& f = s.forces[static_cast<size_t>(c - kForceChannelFirst)];
     f.min = -c;
@@ -78,6 +81,9 @@ TEST(SummaryConversion, AnglesBecomeDegrees) {
   EXPECT_NEAR(m.initial().phi7_equilibrium_deg(), -1.1e-5 * kDegreesPerRadian, 1e-15);
   EXPECT_NEAR(m.members(0).oscillation_end_phi1_deg(), -0.51 * kDegreesPerRadian, 1e-12);
   EXPECT_NEAR(m.members(2).maximum_phi1_deg(), 0.2 * kDegreesPerRadian, 1e-12);
+  ASSERT_EQ(m.semicycles_size(), 2);
+  EXPECT_NEAR(m.semicycles(1).end_phi1_deg(), -0.3 * kDegreesPerRadian, 1e-12);
+  EXPECT_NEAR(m.rest().phi1_deg(), -0.013 * kDegreesPerRadian, 1e-12);
   // Angular rates stay rad/s.
   EXPECT_EQ(m.max_phi1_dot_rad_s(), 1.4484);
   EXPECT_EQ(m.initial().phi1_dot_rad_s(), 0.1);
@@ -131,6 +137,16 @@ TEST(SummaryConversion, EveryOtherFieldIsCopied) {
     EXPECT_EQ(a.end_amplitude_n(), 36.58);
     EXPECT_EQ(a.local_extrema(), static_cast<uint32_t>(14 + k));
   }
+  EXPECT_EQ(m.semicycles(0).end_time_s(), 1.0159678);
+  EXPECT_EQ(m.semicycles(0).friction_work_j(), 602.8);
+  EXPECT_EQ(m.semicycles(1).damping_work_j(), 0.001);
+  EXPECT_EQ(m.semicycle_count(), 2u);
+  EXPECT_TRUE(m.rest().at_rest());
+  EXPECT_EQ(m.rest().time_s(), 13.1);
+  EXPECT_EQ(m.rest().driving_torque_nm(), 385.3);
+  EXPECT_EQ(m.rest().static_capacity_nm(), 720.0);
+  EXPECT_EQ(m.rest().holding_margin_nm(), 334.7);
+  EXPECT_EQ(m.rest().absorbed_energy_j(), 6.7e-5);
   EXPECT_EQ(m.stats().steps(), 1016u);
   EXPECT_EQ(m.stats().rejected_steps(), 2u);
   EXPECT_EQ(m.stats().switch_steps(), 3u);

@@ -12,6 +12,7 @@ add_executable(solver_test
   cancel_within_step_test.cc
   paper_reproduction_test.cc
   friction_law_test.cc
+  stick_slip_test.cc
 )
 target_link_libraries(solver_test PRIVATE swingplate_solver swingplate_reproduction GTest::gtest_main)
 target_compile_options(solver_test PRIVATE ${SWINGPLATE_WARNINGS})

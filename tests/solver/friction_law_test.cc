@@ -50,12 +50,11 @@ TEST(RegularisedLaw, OddContinuousWithStaticPeakAndDynamicTail) {
 // points A and A' (docs/model.md "An analytic limit")
 //   g (m4 l1 + sum_k m_k d_k) (cos A' - cos A) = 6 M0 (A + A').
 double AnalyticAmplitude(const Parameters& p, double a, double m0) {
-  double k = p.plate_mass * p.links[0].length;
-  for (const LinkParameters& l : p.links) k += l.mass * l.com_distance;
-  double b = a;  // Newton on f(b) = g k (cos b - cos a) - 6 m0 (a + b) from b = a
+  const double gk = testing::PendulumMoment(p);
+  double b = a;  // Newton on f(b) = g K (cos b - cos a) - 6 m0 (a + b) from b = a
   for (int i = 0; i < 50; ++i) {
-    const double f = p.gravity * k * (std::cos(b) - std::cos(a)) - 6.0 * m0 * (a + b);
-    const double df = -p.gravity * k * std::sin(b) - 6.0 * m0;
+    const double f = gk * (std::cos(b) - std::cos(a)) - 6.0 * m0 * (a + b);
+    const double df = -gk * std::sin(b) - 6.0 * m0;
     b -= f / df;
   }
   return b;
@@ -63,12 +62,11 @@ double AnalyticAmplitude(const Parameters& p, double a, double m0) {
 
 Scenario RigidPreloadScenario(double m0) {
   Scenario s;
-  s.parameters = PresetParameters(Preset::kAsPrinted);
+  s.parameters = testing::PreloadParameters(m0);
   for (LinkParameters& l : s.parameters.links) {
     l.stiffness = 5e10;  // s_k ~ 2e-7 m: the spring energy is ~1e-3 J of ~600 J
     l.viscosity = ViscosityFromDampingFactor(0.1, l.stiffness, s.parameters.plate_mass);
   }
-  for (HingeParameters& h : s.parameters.hinges) h = {0.0, m0};
   // DP45 at a tight tolerance: no numerical damping in the comparison.
   s.solver.integrator = IntegratorKind::kDormandPrince45;
   s.solver.relative_tolerance = 1e-10;
@@ -134,7 +132,9 @@ TEST(RegularisedLaw, TendsToThePapersLawAsTheStictionVelocityVanishes) {
       if (vs == 1e-4) {
         EXPECT_NEAR(reg->phi1_tau / kDeg, item.phi1_deg, 0.002);
         EXPECT_NEAR(reg->tau_last_step, paper->tau_last_step, 1e-3 + 1e-9);
-        if (item.max_rate > 0) EXPECT_NEAR(reg->max_phi1_dot, item.max_rate, 1e-4);
+        if (item.max_rate > 0) {
+          EXPECT_NEAR(reg->max_phi1_dot, item.max_rate, 1e-4);
+        }
       }
     }
   }

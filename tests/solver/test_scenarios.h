@@ -29,6 +29,21 @@ inline Parameters AsymmetricParameters() {
   return p;
 }
 
+// g (m4 l1 + sum_k m_k d_k): the parallelogram pendulum's gravity torque about
+// phi1 is this times sin(phi1) (docs/model.md "An analytic limit").
+inline double PendulumMoment(const Parameters& p) {
+  double k = p.plate_mass * p.links[0].length;
+  for (const LinkParameters& l : p.links) k += l.mass * l.com_distance;
+  return k * p.gravity;
+}
+
+// The parallelogram (Dl = Db = 0) with r = 0 and the preload M0 in every hinge.
+inline Parameters PreloadParameters(double m0) {
+  Parameters p = PresetParameters(Preset::kAsPrinted);
+  for (HingeParameters& h : p.hinges) h = {0.0, m0};
+  return p;
+}
+
 // A state near the working range: q = (phi1, L1, phi7), qdot.
 struct RandomState {
   Eigen::Vector3d q, qdot, qddot;

@@ -14,7 +14,7 @@ target_compile_options(convert_test PRIVATE ${SWINGPLATE_WARNINGS})
 gtest_discover_tests(convert_test TEST_PREFIX "convert." DISCOVERY_TIMEOUT 30)
 
 if(TARGET swingplate-solve)
-  foreach(mode summary flags_override history invalid run_status)
+  foreach(mode summary flags_override history invalid run_status friction_rest)
     add_test(NAME convert.solve_cli.${mode}
              COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/solve_cli_test.py
                      $<TARGET_FILE:swingplate-solve> ${mode} ${CMAKE_CURRENT_BINARY_DIR}/solve_cli_${mode})

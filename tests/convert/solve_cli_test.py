@@ -1,7 +1,7 @@
 """swingplate-solve end to end: the real binary on small scenarios.
 
 usage: solve_cli_test.py SOLVE_BINARY MODE WORK_DIR
-MODE: summary | flags_override | history | invalid | run_status
+MODE: summary | flags_override | history | invalid | run_status | friction_rest
 Exits non-zero (with the failed check on stderr) when a check fails.
 """
 import csv
@@ -149,11 +149,39 @@ def test_run_status(binary, work):
     check(summary["message"] != "", "a message says why")
 
 
+def test_friction_rest(binary, work):
+    # docs/model.md "Stick-slip" through the API: the parallelogram with r = 0,
+    # M0 = 100 N m and mu_s / mu_d = 1.2 runs to rest; it sticks where
+    # g K sin(phi) < 6 rho M0 (K = 3007.5 kg m) and the summary lists its decay.
+    scenario = write(os.path.join(work, "rest.json"), json.dumps({
+        "model": {"friction_radius_m": 0, "friction_torque_nm": 100,
+                  "friction_law": {"kind": "FRICTION_LAW_STICK_SLIP", "static_ratio": 1.2}},
+        "stop": {"kind": "STOP_AT_REST", "max_time_s": 60}}))
+    r = run(binary, "--scenario", scenario, "--compact")
+    check(r.returncode == 0, f"exit code {r.returncode}, stderr {r.stderr}")
+    summary = json.loads(r.stdout)
+    check(summary["status"] == "RUN_STATUS_OK", f"status {summary['status']}")
+    rest = summary["rest"]
+    check(rest["at_rest"] is True, f"at rest: {rest}")
+    gk = 9.81 * (3000 * 1.0 + 3 * 5 * 0.5)
+    check(gk * math.sin(math.radians(abs(rest["phi1_deg"]))) < 6 * 1.2 * 100, f"held angle {rest}")
+    check(rest["holding_margin_nm"] > 0, f"margin {rest}")
+    amplitudes = [abs(c["end_phi1_deg"]) for c in summary["semicycles"]]
+    check(len(amplitudes) >= 5 and int(summary["semicycle_count"]) == len(amplitudes),
+          f"semicycles {len(amplitudes)} count {summary['semicycle_count']}")
+    check(all(b < a for a, b in zip(amplitudes, amplitudes[1:])), f"decay {amplitudes}")
+    check(all(c["friction_work_j"] > 0 for c in summary["semicycles"]), "friction work per semicycle")
+    # The paper's law cannot rest: refused, naming the field.
+    plain = write(os.path.join(work, "plain.json"), '{"stop": {"kind": "STOP_AT_REST"}}')
+    p = run(binary, "--scenario", plain)
+    check(p.returncode == 2 and "stop.kind" in p.stderr, f"paper's law to rest: {p.returncode} {p.stderr}")
+
+
 def main():
     binary, mode, work = sys.argv[1], sys.argv[2], sys.argv[3]
     os.makedirs(work, exist_ok=True)
     tests = {"summary": test_summary, "flags_override": test_flags_override, "history": test_history,
-             "invalid": test_invalid, "run_status": test_run_status}
+             "invalid": test_invalid, "run_status": test_run_status, "friction_rest": test_friction_rest}
     tests[mode](binary, work)
     print(f"{mode}: ok")
 

@@ -8,6 +8,7 @@
 
 #include "recording_sink.h"
 #include "solver/simulation.h"
+#include "solver/work_bound.h"
 #include "test_scenarios.h"
 
 namespace swingplate {
@@ -120,6 +121,20 @@ TEST(StickSlip, RegularisedLawComesToRestInsideTheStictionBand) {
   // Creeping, not stuck: at an angle the static capacity can hold.
   EXPECT_GT(r->rest.holding_margin, 0.0);
   EXPECT_LT(PendulumMoment(s.parameters) * std::sin(std::abs(r->rest.phi1)), 6 * 1.2 * 100.0);
+}
+
+// A run to rest is bounded before it runs like every semicycle stop: by
+// max_time (work_bound.h), and a stick-slip run that never sticks stops there.
+TEST(StickSlip, RunToRestIsBoundedByMaxTime) {
+  Scenario s = PreloadScenario(FrictionLawKind::kStickSlip, 1.0, 1.0);
+  s.stop.max_time = 0.5;
+  const RunWork w = WorstCaseWork(s);
+  EXPECT_EQ(w.attempts, static_cast<std::uint64_t>(std::ceil(0.5 / s.solver.step)) + 1);
+  const Result<Summary> r = Simulate(s);
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->status, RunStatus::kTimeLimit);
+  EXPECT_FALSE(r->rest.at_rest);
+  EXPECT_LE(static_cast<std::uint64_t>(r->stats.steps), w.attempts);
 }
 
 TEST(StickSlip, ThePapersLawCannotRunToRest) {

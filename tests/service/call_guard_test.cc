@@ -93,27 +93,14 @@ TEST(CallGuardTest, UnparseablePayloadsAnswerInvalidArgumentAndAreLogged) {
   EXPECT_NE(log.find("status=INVALID_ARGUMENT"), std::string::npos) << log;
 }
 
-// ASan and TSan reserve terabytes of shadow address space: RLIMIT_AS cannot
-// starve such a process of memory without breaking the sanitizer itself.
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr bool kSanitizedBuild = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-constexpr bool kSanitizedBuild = true;
-#else
-constexpr bool kSanitizedBuild = false;
-#endif
-#else
-constexpr bool kSanitizedBuild = false;
-#endif
-
 bool LimitAddressSpace(pid_t pid, rlim_t bytes) {
   const rlimit limit{bytes, RLIM_INFINITY};
   return prlimit(pid, RLIMIT_AS, &limit, nullptr) == 0;
 }
 
 TEST(CallGuardTest, AWorkerOutOfMemoryEndsItsCallAndTheServerStaysUp) {
-  if (kSanitizedBuild) GTEST_SKIP() << "RLIMIT_AS and a sanitizer's shadow memory do not mix";
+  if (kSanitizedBuild)
+    GTEST_SKIP() << "RLIMIT_AS cannot starve a sanitizer's process (terabytes of shadow memory)";
   TempDir dir;
   ChildServer child({"--db", dir.File("jobs.sqlite"), "--threads", "1"});
   ASSERT_GT(child.port(), 0);

@@ -44,6 +44,8 @@ TEST(ServerProcessTest, InProcessServerHasHealthAndReflectionToo) {
 }
 
 TEST(ServerProcessTest, SigtermReportsNotServingFinishesCallsAndExitsZero) {
+  if (kSanitizedBuild)
+    GTEST_SKIP() << "the run must finish within a grace period sized for Release speed";
   TempDir dir;
   ChildServer child({"--db", dir.File("jobs.sqlite"), "--drain-delay", "1", "--grace", "20"});
   auto channel = Connect(child.port());
@@ -200,6 +202,7 @@ TEST(ServerProcessTest, JobsSurviveKillMinus9AndRestart) {
 }
 
 TEST(ServerProcessTest, StalledReaderDoesNotGrowServerMemory) {
+  if (kSanitizedBuild) GTEST_SKIP() << "RSS bounds do not hold under a sanitizer";
   TempDir dir;
   ChildServer child({"--db", dir.File("jobs.sqlite")});
   Stubs stubs(Connect(child.port()));
@@ -231,6 +234,7 @@ TEST(ServerProcessTest, StalledReaderDoesNotGrowServerMemory) {
 // concurrent runs at the limit (RK4 and DP45), summary only: the server's
 // peak RSS grows by less than two workers' bound.
 TEST(ServerProcessTest, RunsAtTheSampleLimitStayWithinTheStatedMemoryPerWorker) {
+  if (kSanitizedBuild) GTEST_SKIP() << "RSS bounds do not hold under a sanitizer";
   constexpr uint64_t kLimit = 2'000'000;
   TempDir dir;
   ChildServer child({"--db", dir.File("jobs.sqlite"), "--threads", "2", "--max-samples-per-call",

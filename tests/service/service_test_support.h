@@ -66,6 +66,21 @@ class InProcessServer {
 };
 
 // The real binary (SWINGPLATE_SERVER_BINARY) as a child process.
+// True in ASan and TSan builds (scripts/sanitize.sh): their shadow memory,
+// redzones and quarantine make RSS bounds meaningless and runs several times
+// slower, so tests of memory bounds and of Release-speed time budgets skip.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+inline constexpr bool kSanitizedBuild = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+inline constexpr bool kSanitizedBuild = true;
+#else
+inline constexpr bool kSanitizedBuild = false;
+#endif
+#else
+inline constexpr bool kSanitizedBuild = false;
+#endif
+
 class ChildServer {
  public:
   explicit ChildServer(std::vector<std::string> args);

@@ -22,8 +22,7 @@ def test_info_lists_presets_channels_aliases_limits(client):
     units = {c.name: c.unit for c in info.channels}
     assert units["t"] == "s" and units["N2"] == "N"
     aliases = {a.alias: a.field for a in info.aliases}
-    for alias, path in swingplate.ALIASES.items():
-        assert aliases[alias] == path
+    assert dict(client.model.aliases) == aliases and aliases["c"] == aliases["stiffness"] == "model.stiffness_n_per_m"
     assert info.limits.max_scenarios_per_evaluate > 0 and info.limits.max_sweep_points > 0
     stiffness = next(p for p in info.parameters if p.field == "model.stiffness_n_per_m")
     assert stiffness.unit == "N/m" and stiffness.default_value == 5e8
@@ -79,7 +78,7 @@ def test_dict_and_message_scenarios_are_the_same(client):
     b = client.evaluate(message).summary
     c = client.evaluate('{"preset": "paper_reproduction", "model": {"stiffnessNPerM": 5e8, "deltaLM": 1e-4}}').summary
     assert without_timing(a) == without_timing(b) == without_timing(c)
-    assert swingplate.to_scenario(PAPER, dl=1e-4, stiffness=5e8).model.delta_l_m == 1e-4
+    assert client.scenario(PAPER, dl=1e-4, stiffness=5e8).model.delta_l_m == 1e-4
 
 
 def test_evaluate_matches_simulate(client):
@@ -92,7 +91,7 @@ def test_evaluate_matches_simulate(client):
 
 
 def test_evaluate_list_keeps_order(client):
-    scenarios = [swingplate.to_scenario(ITEM3, damping=d) for d in (0.3, 0.2, 0.1, 0.01, 0.005)]
+    scenarios = [client.scenario(ITEM3, damping=d) for d in (0.3, 0.2, 0.1, 0.01, 0.005)]
     results = client.evaluate(scenarios)
     assert [round(r.summary.phi1_tau_deg, 3) for r in results] == pytest.approx(
         [14.5702, 14.5705, 14.5712, 14.5666, 14.5513], abs=2e-3)
@@ -108,8 +107,8 @@ def test_evaluate_sensitivity_matches_central_difference(client):
     derivative = e.derivative("delta_phi1_percent", "model.stiffness_n_per_m")
     assert derivative == e.derivative("delta_phi1_percent", "stiffness")
     c = 5e8
-    up, down = client.evaluate([swingplate.to_scenario(ITEM3, stiffness=c * (1 + step)),
-                                swingplate.to_scenario(ITEM3, stiffness=c * (1 - step))])
+    up, down = client.evaluate([client.scenario(ITEM3, stiffness=c * (1 + step)),
+                                client.scenario(ITEM3, stiffness=c * (1 - step))])
     central = (up.summary.delta_phi1_percent - down.summary.delta_phi1_percent) / (2 * c * step)
     assert derivative > 0  # Dl = +0.1 mm: Delta phi1 grows with c (Figure 4, curve 5)
     assert derivative == pytest.approx(central, rel=1e-6)

@@ -61,7 +61,7 @@ def test_evaluate_calls_alternate(two_servers):
             warm_up += 1
         before = wait_for_calls([a, b], "Evaluate", warm_up)  # a call is logged when it has ended
         assert min(before) > 0 and sum(before) == warm_up, before
-        results = [both.evaluate(swingplate.to_scenario(PAPER, stiffness=c)) for c in (1e8, 2e8, 3e8, 4e8) * 5]
+        results = [both.evaluate(both.scenario(PAPER, stiffness=c)) for c in (1e8, 2e8, 3e8, 4e8) * 5]
     after = wait_for_calls([a, b], "Evaluate", sum(before) + 20)
     served = [after[0] - before[0], after[1] - before[1]]
     assert sum(served) == 20 and min(served) >= 5, served  # round-robin: about 10 each

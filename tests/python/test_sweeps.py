@@ -23,7 +23,7 @@ def test_cartesian_sweep_points_parameters_and_order(client):
     got = list(zip(result.parameter("stiffness"), result.parameter("model.delta_l_m")))
     assert got == pytest.approx(expected, rel=1e-15)
     # Each point is the scenario it names: compare with Evaluate of the same scenarios.
-    scenarios = [swingplate.to_scenario(PAPER, stiffness=c, dl=dl) for c, dl in got]
+    scenarios = [client.scenario(PAPER, stiffness=c, dl=dl) for c, dl in got]
     evaluated = client.evaluate(scenarios)
     assert [without_timing(p.summary) for p in result] == [without_timing(e.summary) for e in evaluated]
     # Figure 4: Dl = 0 flat near 21.92 %, Dl = +0.1 mm rising with c.
@@ -66,7 +66,7 @@ def test_zip_and_log_spacing(client):
 
 
 def test_explicit_scenarios(client):
-    scenarios = [swingplate.to_scenario(ITEM3, damping=d) for d in (0.3, 0.2, 0.1, 0.01, 0.005)]
+    scenarios = [client.scenario(ITEM3, damping=d) for d in (0.3, 0.2, 0.1, 0.01, 0.005)]
     result = client.sweep(scenarios=scenarios, chunk_size=2)
     assert result.column("phi1_tau_deg") == pytest.approx([14.5702, 14.5705, 14.5712, 14.5666, 14.5513], abs=2e-3)
     assert result.fields == []
@@ -74,7 +74,7 @@ def test_explicit_scenarios(client):
 
 def test_points_carry_histories(client):
     result = client.sweep(base=ITEM3, axes={"dl": DL}, history={"channels": ["t", "N2"], "max_samples": 60})
-    reference = client.simulate(swingplate.to_scenario(ITEM3, dl=1e-4), channels=["t", "N2"], max_samples=60)
+    reference = client.simulate(client.scenario(ITEM3, dl=1e-4), channels=["t", "N2"], max_samples=60)
     last = result[2].history
     assert set(last) == {"t", "N2"} and len(last["t"]) <= 60
     np.testing.assert_array_equal(last["N2"], reference.history["N2"])

@@ -45,7 +45,7 @@ def main() -> int:
 
     with connect(args) as client:
         def scenario(x):
-            return swingplate.to_scenario(base, stiffness=x[0] * C_SCALE, damping=x[1])
+            return client.scenario(base, stiffness=x[0] * C_SCALE, damping=x[1])
 
         cache = {}
 

@@ -6,7 +6,8 @@ swingplate.v1; the swinging plate with hinge friction).
     result = client.simulate({"preset": "paper_reproduction"})
     result.summary.delta_phi1_percent, result.history["phi1"]
 
-See Client for every call; swingplate.v1 holds the generated messages.
+See Client for every call (Client.model: the server's aliases, units and
+channels); swingplate.v1 holds the generated messages.
 """
 from swingplate.client import DEFAULT_TARGET, Client, Evaluation
 from swingplate.errors import (CancelledError, DeadlineExceededError, FieldViolation, InvalidArgumentError,
@@ -15,7 +16,8 @@ from swingplate.errors import (CancelledError, DeadlineExceededError, FieldViola
 from swingplate.history import Batch, SimulationResult
 from swingplate.jobs import JobUpdate
 from swingplate.local_server import LocalServer
-from swingplate.scenarios import ALIASES, set_field, summary_value, to_dict, to_scenario
+from swingplate.model import ModelCatalog
+from swingplate.scenarios import set_field, summary_value, to_dict, to_json, to_scenario
 from swingplate.streaming import SimulationStream
 from swingplate.sweeps import Point, SweepResult, linear, log
 from swingplate.v1 import scenario_pb2, service_pb2
@@ -27,6 +29,7 @@ __all__ = [
     "ResourceExhaustedError", "UnavailableError", "DeadlineExceededError", "NotFoundError", "CancelledError",
     "UnauthenticatedError",
     "ProtocolError", "FieldViolation", "QuotaViolation", "Batch", "SimulationResult", "SimulationStream",
-    "JobUpdate", "LocalServer", "ALIASES", "set_field", "summary_value", "to_dict", "to_scenario", "Point",
+    "JobUpdate", "LocalServer", "ModelCatalog", "set_field", "summary_value", "to_dict", "to_json", "to_scenario",
+    "Point",
     "SweepResult", "linear", "log", "scenario_pb2", "service_pb2",
 ]

@@ -26,7 +26,8 @@ from swingplate._channel import make_channel, resolve_token, with_token
 from swingplate.errors import from_rpc_error
 from swingplate.history import SimulationResult, join
 from swingplate.jobs import Jobs
-from swingplate.scenarios import ScenarioLike, canonical_path, to_message, to_scenario
+from swingplate.model import ModelCatalog
+from swingplate.scenarios import ScenarioLike, canonical_path, to_dict, to_message, to_scenario
 from swingplate.streaming import SimulationStream
 from swingplate.sweeps import ProgressCallback, SweepResult, build_spec, run_sweep
 from swingplate.v1 import scenario_pb2, service_pb2, service_pb2_grpc
@@ -53,18 +54,28 @@ def _decode_health_response(data: bytes) -> str:
 
 
 class Evaluation(NamedTuple):
+    """One scenario's Evaluate result: summary (Summary message) and
+    sensitivities {(output, parameter as requested): d output / d parameter}."""
+
     summary: scenario_pb2.Summary
-    sensitivities: Dict[Tuple[str, str], float]  # (output, parameter) -> d output / d parameter
+    sensitivities: Dict[Tuple[str, str], float]
+    aliases: Mapping[str, str] = {}  # the server's (Client.model.aliases), for derivative()
 
     def derivative(self, output: str, parameter: str) -> float:
-        """d output / d parameter; the parameter by path or alias."""
+        """d output / d parameter; the parameter by path or by any of the server's aliases."""
         if (output, parameter) in self.sensitivities:
             return self.sensitivities[(output, parameter)]
-        wanted = canonical_path(parameter)
+        wanted = canonical_path(parameter, self.aliases)
         for (o, p), value in self.sensitivities.items():
-            if o == output and canonical_path(p) == wanted:
+            if o == output and canonical_path(p, self.aliases) == wanted:
                 return value
         raise KeyError((output, parameter))
+
+    def to_dict(self) -> dict:
+        """{"summary": to_dict(summary), "sensitivities": [{"output", "parameter", "derivative"}]}."""
+        return {"summary": to_dict(self.summary),
+                "sensitivities": [{"output": o, "parameter": p, "derivative": d}
+                                  for (o, p), d in self.sensitivities.items()]}
 
 
 class Client:
@@ -97,11 +108,12 @@ class Client:
         self._simulation_stub = service_pb2_grpc.SimulationServiceStub(self.channel)
         self._jobs_stub = service_pb2_grpc.JobServiceStub(self.channel)
         self._health_check = self.channel.unary_unary(_HEALTH_CHECK)
-        self._limits: Optional[service_pb2.Limits] = None
+        self._model: Optional[ModelCatalog] = None
         self.jobs = Jobs(self)
 
     # -- lifecycle ---------------------------------------------------------
     def close(self) -> None:
+        """Closes the channel (calls in flight are cancelled)."""
         self.channel.close()
 
     def __enter__(self) -> "Client":
@@ -116,6 +128,9 @@ class Client:
 
     # -- information -------------------------------------------------------
     def info(self) -> service_pb2.ModelInfo:
+        """The server's ModelInfo (GetModelInfo): parameters with units and
+        ranges, presets, channels, aliases, limits. Asked anew each call;
+        Client.model keeps the first answer."""
         try:
             return self._simulation_stub.GetModelInfo(service_pb2.GetModelInfoRequest(), timeout=self.timeout)
         except grpc.RpcError as error:
@@ -167,11 +182,21 @@ class Client:
                                 stream.events, stream.resumes)
 
     # -- batches -----------------------------------------------------------
+    @property
+    def model(self) -> ModelCatalog:
+        """The server's aliases, parameter units and channels (GetModelInfo,
+        fetched once): the client's only source of names."""
+        if self._model is None:
+            self._model = ModelCatalog(self.info())
+        return self._model
+
     def limits(self) -> service_pb2.Limits:
         """The server's limits (ModelInfo.limits), fetched once."""
-        if self._limits is None:
-            self._limits = self.info().limits
-        return self._limits
+        return self.model.info.limits
+
+    def scenario(self, scenario: ScenarioLike, **values: float) -> scenario_pb2.Scenario:
+        """to_scenario with the server's aliases: client.scenario(base, c=4e8, D=0.1, model__delta_l_m=1e-4)."""
+        return to_scenario(scenario, aliases=self.model.aliases, **values)
 
     def evaluate(self, scenarios: Union[ScenarioLike, Iterable[ScenarioLike]], *, sensitivity: Any = None,
                  batch_size: Optional[int] = None, parallel: int = 4) -> Union[Evaluation, List[Evaluation]]:
@@ -184,6 +209,7 @@ class Client:
         messages = [to_scenario(scenarios)] if single else [to_scenario(s) for s in scenarios]
         request_sensitivity = (to_message(sensitivity, service_pb2.SensitivityRequest)
                                if sensitivity is not None else None)
+        aliases = self.model.aliases if request_sensitivity is not None else {}
         if batch_size is None:
             batch_size = len(messages) if len(messages) <= 1 else (self.limits().max_scenarios_per_evaluate or 64)
         batch_size = max(1, batch_size)
@@ -197,8 +223,8 @@ class Client:
                 response = self._simulation_stub.Evaluate(request, timeout=self.timeout)
             except grpc.RpcError as error:
                 raise from_rpc_error(error, "Evaluate") from None
-            return [Evaluation(r.summary, {(s.output, s.parameter): s.derivative for s in r.sensitivities})
-                    for r in response.results]
+            return [Evaluation(r.summary, {(s.output, s.parameter): s.derivative for s in r.sensitivities},
+                               aliases) for r in response.results]
 
         if len(groups) == 1:
             results = call(groups[0])
@@ -226,7 +252,7 @@ class Client:
         history_options = to_message(history, service_pb2.HistoryOptions) if history is not None else None
         return run_sweep(self._simulation_stub, message, history=history_options, chunk_size=chunk_size,
                          parallel=parallel, max_attempts=self.max_attempts, timeout=self.stream_timeout,
-                         progress=progress, on_point=on_point)
+                         progress=progress, on_point=on_point, model=self.model)
 
 
 __all__ = ["Client", "Evaluation", "DEFAULT_TARGET"]

@@ -56,10 +56,12 @@ class SwingplateError(Exception):
     def __str__(self) -> str:
         name = self.code.name if isinstance(self.code, grpc.StatusCode) else str(self.code)
         text = f"{self.method + ': ' if self.method else ''}{name}: {self.message}"
-        for v in self.field_violations:
-            text += f"\n  {v.field}: {v.description}"
-        for v in self.quota_violations:
-            text += f"\n  limit {v.subject}: {v.description}"
+        # The server's message already states its first problem: each is shown once.
+        lines = [f"{v.field}: {v.description}" for v in self.field_violations]
+        lines += [f"limit {v.subject}: {v.description}" for v in self.quota_violations]
+        for line in lines:
+            if line not in self.message and line.replace("limit ", "", 1) not in self.message:
+                text += f"\n  {line}"
         return text
 
 

@@ -13,7 +13,9 @@ from typing import Dict, List, Optional, Sequence
 
 import numpy as np
 
+from swingplate import frames
 from swingplate.errors import ProtocolError
+from swingplate.scenarios import to_dict
 from swingplate.v1 import scenario_pb2, service_pb2
 
 
@@ -45,10 +47,12 @@ class Batch:
         self.channels = list(channels)
 
     def __getitem__(self, name: str) -> np.ndarray:
+        """The batch's samples of one channel."""
         return self.data[self.channels.index(name)]
 
     @property
     def columns(self) -> Dict[str, np.ndarray]:
+        """{channel: the batch's samples of it}."""
         return columns(self.data, self.channels)
 
     def __repr__(self) -> str:
@@ -76,7 +80,27 @@ class SimulationResult:
 
     @property
     def samples(self) -> int:
+        """The number of samples (of every channel)."""
         return self.matrix.shape[1]
+
+    def to_dataframe(self):
+        """The history as a pandas DataFrame: one column per channel in the
+        server's order (the names of StreamHeader.channels), one row per
+        sample (index: the sample number); df.attrs["units"] = {channel: unit}
+        and df.attrs["summary"] = to_dict(summary). Needs pandas (ImportError
+        says how to install it)."""
+        pd = frames.pandas()
+        df = pd.DataFrame({name: self.matrix[i] for i, name in enumerate(self.channels)},
+                          columns=self.channels)
+        df.index.name = "sample"
+        df.attrs.update({"units": dict(self.units), "summary": to_dict(self.summary)})
+        return df
+
+    def to_dict(self) -> dict:
+        """{"header", "summary", "events" (to_dict of each), "history": {channel: list}}."""
+        return {"header": to_dict(self.header), "summary": to_dict(self.summary),
+                "events": [to_dict(e) for e in self.events],
+                "history": {name: column.tolist() for name, column in self.history.items()}}
 
     def __repr__(self) -> str:
         status = scenario_pb2.RunStatus.Name(self.summary.status)

@@ -49,6 +49,8 @@ def is_finished(job: service_pb2.Job) -> bool:
 
 
 class Jobs:
+    """The job calls of a Client (Client.jobs): submit, status, cancel, list, results, watch, wait."""
+
     def __init__(self, client):
         self._client = client
 
@@ -74,9 +76,11 @@ class Jobs:
         return self._unary("SubmitJob", request)
 
     def status(self, job_id: str) -> service_pb2.Job:
+        """The job's state and progress (GetJob); NotFoundError for an unknown id."""
         return self._unary("GetJob", service_pb2.GetJobRequest(job_id=job_id))
 
     def cancel(self, job_id: str) -> service_pb2.Job:
+        """Asks the server to cancel the job (CancelJob); its status after the request."""
         return self._unary("CancelJob", service_pb2.CancelJobRequest(job_id=job_id))
 
     def list(self, state: Union[str, int, None] = None, page_size: int = 0) -> List[service_pb2.Job]:
@@ -98,7 +102,7 @@ class Jobs:
             response = self._unary("GetJobResults", request)
             points.extend(Point(r) for r in response.results)
             if response.next_index == 0 or response.next_index <= request.start_index:
-                return SweepResult(points)
+                return SweepResult(points, self._client.model)
             request.start_index = response.next_index
 
     def watch(self, job_id: str, from_index: int = 0, *, resume: bool = True,

@@ -60,6 +60,12 @@ def find_server_binary(binary: Optional[str] = None) -> str:
 
 
 class LocalServer:
+    """A swingplate-server process on a free loopback port (see the module
+    docstring): `with LocalServer() as server: Client(server.target)`.
+    binary: the executable (found as find_server_binary does); db: the job
+    database file (default: in a temporary directory); args: more server
+    flags; env: its environment."""
+
     def __init__(self, binary: Optional[str] = None, *, db: Optional[str] = None, port: int = 0,
                  args: Sequence[str] = (), startup_timeout: float = 30.0, env: Optional[dict] = None):
         self.binary = find_server_binary(binary)
@@ -78,6 +84,7 @@ class LocalServer:
 
     @property
     def target(self) -> str:
+        """The address to give Client ("127.0.0.1:PORT")."""
         return f"127.0.0.1:{self.port}"
 
     def start(self) -> "LocalServer":
@@ -109,6 +116,7 @@ class LocalServer:
         return self
 
     def log(self) -> str:
+        """The server's stderr so far (its log), "" if unreadable."""
         try:
             return Path(self.log_path).read_text(errors="replace")
         except OSError:
@@ -133,6 +141,7 @@ class LocalServer:
         return self.process.wait()
 
     def close(self) -> None:
+        """Stops the server and removes its temporary directory and log."""
         self.stop()
         if self._tmp is not None:
             self._tmp.cleanup()
@@ -149,6 +158,7 @@ class LocalServer:
         self.close()
 
     def wait_exit(self, timeout: float) -> Optional[int]:
+        """Waits up to `timeout` s for the process to end by itself; its exit code, or None."""
         deadline = time.monotonic() + timeout
         while self.process is not None and self.process.poll() is None and time.monotonic() < deadline:
             time.sleep(0.02)

@@ -57,6 +57,7 @@ class SimulationStream:
         self._iterated = False
 
     def cancel(self) -> None:
+        """Cancels the call (the server stops the run); iteration then ends."""
         with self._lock:
             self._cancelled = True
             if self._call is not None:

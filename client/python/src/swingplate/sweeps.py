@@ -28,13 +28,18 @@ from typing import Any, Callable, Iterable, Iterator, List, Mapping, NamedTuple,
 import grpc
 import numpy as np
 
+from swingplate import frames
 from swingplate.errors import ProtocolError, SwingplateError, excerpt, from_rpc_error
+from swingplate.frames import union_columns
 from swingplate.history import point_history
-from swingplate.scenarios import canonical_path, summary_value, to_message, to_scenario
+from swingplate.model import ModelCatalog
+from swingplate.scenarios import summary_value, to_dict, to_message, to_scenario
 from swingplate.v1 import scenario_pb2, service_pb2
 
 
 class Spacing(NamedTuple):
+    """Values of an axis the server spaces: linear() or log()."""
+
     kind: str  # "linear" or "log"
     start: float
     stop: float  # inclusive
@@ -56,7 +61,9 @@ AxesLike = Union[Mapping[str, AxisValues], Sequence[Tuple[str, AxisValues]]]
 
 
 def make_axis(field: str, values: AxisValues) -> service_pb2.Axis:
-    axis = service_pb2.Axis(field=canonical_path(field))
+    """An Axis over `field` (a path or any of the server's aliases: the
+    server resolves it) with a Spacing, a list/array of values or one value."""
+    axis = service_pb2.Axis(field=field)
     if isinstance(values, Spacing):
         target = axis.linear if values.kind == "linear" else axis.log
         target.start, target.stop, target.count = values.start, values.stop, values.count
@@ -103,6 +110,7 @@ def _is_zip(spec: service_pb2.SweepSpec) -> bool:
 
 
 def count_points(spec: service_pb2.SweepSpec) -> int:
+    """The number of points of a sweep (ValueError for zipped axes of unequal length)."""
     if spec.scenarios:
         return len(spec.scenarios)
     sizes = [_axis_size(a) for a in spec.axes]
@@ -117,6 +125,7 @@ def count_points(spec: service_pb2.SweepSpec) -> int:
 
 class Chunk(NamedTuple):
     """Points first_index .. first_index + count - 1 of a sweep."""
+
     first_index: int
     count: int
 
@@ -144,16 +153,26 @@ class Point:
         """A summary value by path ("delta_phi1_percent", "members.N2.maximum_n")."""
         return summary_value(self.summary, path)
 
+    def to_dict(self) -> dict:
+        """{"index", "parameters": {path: value}, "summary": to_dict(summary),
+        "history": {channel: list} or None}: every key always present."""
+        history = None if self.history is None else {k: v.tolist() for k, v in self.history.items()}
+        return {"index": self.index, "parameters": dict(self.parameters), "summary": to_dict(self.summary),
+                "history": history}
+
     def __repr__(self) -> str:
         status = scenario_pb2.RunStatus.Name(self.summary.status)
         return f"Point({self.index}, {self.parameters}, {status}, delta_phi1={self.summary.delta_phi1_percent:.4f} %)"
 
 
 class SweepResult(Sequence[Point]):
-    """The points of a sweep by index."""
+    """The points of a sweep (or a job's results) by index. `model` is the
+    server's ModelCatalog (Client.model): its aliases name axes in
+    parameter() and its units go to to_dataframe()."""
 
-    def __init__(self, points: Iterable[Point]):
+    def __init__(self, points: Iterable[Point], model: Optional[ModelCatalog] = None):
         self.points = sorted(points, key=lambda p: p.index)
+        self.model = model
 
     def __len__(self) -> int:
         return len(self.points)
@@ -166,12 +185,17 @@ class SweepResult(Sequence[Point]):
 
     @property
     def fields(self) -> List[str]:
-        return list(self.points[0].parameters) if self.points else []
+        """The axes' field paths (as the server reports them), in axis order."""
+        return union_columns([p.parameters for p in self.points])
 
     def parameter(self, field: str) -> np.ndarray:
-        """The values of an axis (path or alias) over the points."""
-        field = canonical_path(field)
-        return np.array([p.parameters.get(field, np.nan) for p in self.points])
+        """The values of an axis (path or any server alias) over the points;
+        KeyError for a field that is not an axis of the sweep."""
+        path = self.model.path(field) if self.model is not None else field
+        if self.points and path not in self.fields:
+            known = ", ".join(self.fields) or "none (a list of scenarios)"
+            raise KeyError(f"{excerpt(field)} is not an axis of this sweep (axes: {known})")
+        return np.array([p.parameters.get(path, np.nan) for p in self.points])
 
     def column(self, path: str) -> np.ndarray:
         """A summary value over the points ("delta_phi1_percent", "members.N2.maximum_n")."""
@@ -179,7 +203,26 @@ class SweepResult(Sequence[Point]):
 
     @property
     def status(self) -> List[str]:
+        """The RunStatus names of the points."""
         return [scenario_pb2.RunStatus.Name(p.summary.status) for p in self.points]
+
+    def to_dicts(self) -> List[dict]:
+        """Point.to_dict of every point, by index."""
+        return [p.to_dict() for p in self.points]
+
+    def to_dataframe(self):
+        """A pandas DataFrame, one row per point (index: the point index):
+        the axes' field paths, then the flattened summary (frames.flatten:
+        "status", "delta_phi1_percent", "stats.steps", "members.N2.maximum_n",
+        ...). Every row has every column; df.attrs["units"] holds the axes'
+        units from the server's ModelInfo. Needs pandas (ImportError says how
+        to install it)."""
+        frames.pandas()
+        axes = self.fields
+        rows = [dict(p.parameters, **frames.flatten(p.summary)) for p in self.points]
+        units = {f: self.model.unit(f) for f in axes} if self.model is not None else {}
+        return frames.frame(rows, frames.union_columns(rows, axes), [p.index for p in self.points],
+                            attrs={"units": units})
 
     def __repr__(self) -> str:
         return f"SweepResult({len(self.points)} points, fields={self.fields})"
@@ -210,7 +253,10 @@ def progress_reporter(progress: Union[bool, ProgressCallback, None], total: int,
 def run_sweep(stub, spec: service_pb2.SweepSpec, *, history: Optional[service_pb2.HistoryOptions] = None,
               chunk_size: Optional[int] = None, parallel: int = 4, max_attempts: int = 4,
               timeout: Optional[float] = None, progress: Union[bool, ProgressCallback, None] = None,
-              on_point: Optional[Callable[[Point], None]] = None) -> SweepResult:
+              on_point: Optional[Callable[[Point], None]] = None,
+              model: Optional[ModelCatalog] = None) -> SweepResult:
+    """Runs `spec` as RunSweep calls over point ranges of chunk_size points,
+    `parallel` at a time (see the module docstring); the points by index."""
     total = count_points(spec)
     parallel = max(1, int(parallel))
     if chunk_size is None:
@@ -291,7 +337,7 @@ def run_sweep(stub, spec: service_pb2.SweepSpec, *, history: Optional[service_pb
                 raise errors[0]
     finally:
         close()
-    return SweepResult(points)
+    return SweepResult(points, model)
 
 
 __all__ = ["Spacing", "linear", "log", "build_spec", "count_points", "split_sweep",

@@ -7,3 +7,6 @@ add_subdirectory(status)
 add_subdirectory(text)
 add_subdirectory(sync)
 add_subdirectory(paper)
+if(NOT SWINGPLATE_SOLVER_ONLY)  # protobuf is not searched for in that build
+  add_subdirectory(field_text)
+endif()

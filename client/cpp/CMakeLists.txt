@@ -32,7 +32,7 @@ add_library(swingplate_cli STATIC
   health_command.cc
 )
 target_include_directories(swingplate_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(swingplate_cli PUBLIC swingplate_connection swingplate_proto swingplate_health_proto swingplate_paper gRPC::grpc++
+target_link_libraries(swingplate_cli PUBLIC swingplate_connection swingplate_field_text swingplate_proto swingplate_health_proto swingplate_paper gRPC::grpc++
                       Threads::Threads)
 target_compile_options(swingplate_cli PRIVATE ${SWINGPLATE_WARNINGS})
 

@@ -19,7 +19,9 @@ enum class ExitCode : int {
   kOk = 0,
   kFailure = 1,      // health: NOT_SERVING; a job that failed; other failures
   kUsage = 2,        // invalid command-line flags
-  kInput = 3,        // an unreadable or invalid local input file
+  kInput = 2,        // an unreadable or invalid local input file (as swingplate-solve)
+  kRunStatus = 3,    // `run`: the run ended, but not OK (friction locking, no convergence, a
+                     // limit): the summary is printed; the same code as swingplate-solve's
   kUnreachable = 4,  // no connection to the server (UNAVAILABLE)
   kDeadline = 5,     // no answer within the deadline (DEADLINE_EXCEEDED)
   kRejected = 6,     // the server rejected the request (INVALID_ARGUMENT, NOT_FOUND, ...)

@@ -12,6 +12,7 @@
 #include "channel_factory.h"
 #include "info_command.h"
 #include "jobs_command.h"
+#include "number_format.h"
 #include "reproduce_command.h"
 #include "run_command.h"
 #include "scenario_input.h"
@@ -22,8 +23,9 @@ namespace cli = swingplate::cli;
 namespace {
 
 constexpr const char* kExitCodes = R"(
-Exit codes: 0 ok; 1 failure (health: not serving; job failed or cancelled); 2 invalid flags;
-3 unreadable or invalid input file; 4 server unreachable; 5 deadline exceeded;
+Exit codes: 0 ok; 1 failure (health: not serving; job failed or cancelled); 2 invalid flags
+or an unreadable or invalid input file; 3 run: the run ended but not OK (friction locking,
+no convergence, a time or step limit; as swingplate-solve); 4 server unreachable; 5 deadline exceeded;
 6 request rejected (invalid argument, unknown job, ...); 7 server limit exceeded; 8 other server error.)";
 
 void AddConnectionFlags(CLI::App& app, cli::ConnectionOptions& c, std::string& token_flag,
@@ -60,10 +62,11 @@ void AddConnectionFlags(CLI::App& app, cli::ConnectionOptions& c, std::string& t
 
 void AddScenarioFlags(CLI::App& app, cli::ScenarioFlags& s, bool file_positional) {
   if (file_positional) {
-    app.add_option("scenario", s.file, "scenario JSON file (proto JSON of swingplate.v1.Scenario)")
-        ->check(CLI::ExistingFile);
+    // No CLI11 ExistingFile check: it runs before the unknown-flag check, so
+    // `run --stiffnes 5e8` said "File does not exist: 5e8" (BuildScenario checks).
+    app.add_option("scenario", s.file, "scenario JSON file (proto JSON of swingplate.v1.Scenario)");
   }
-  app.add_option("--scenario", s.file, "scenario JSON file")->check(CLI::ExistingFile);
+  app.add_option("--scenario", s.file, "scenario JSON file");
   app.add_option_function<std::string>(
       "--preset", [&s](const std::string& v) { s.preset = v; },
       "as_printed (default) or paper_reproduction");
@@ -81,6 +84,21 @@ void AddScenarioFlags(CLI::App& app, cli::ScenarioFlags& s, bool file_positional
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   app.add_option_function<std::string>(
       "--label", [&s](const std::string& v) { s.label = v; }, "free text echoed in the results");
+  app.add_option_function<uint32_t>(
+      "--semicycles",
+      [&s](uint32_t n) {
+        s.stop_sets = {"stop.kind=STOP_SEMICYCLES", "stop.semicycles=" + std::to_string(n)};
+      },
+      "stop after N semicycles (reversals of phi1dot; default: the first semicycle)");
+  app.add_option_function<double>(
+      "--final-time",
+      [&s](double t) {
+        s.stop_sets = {"stop.kind=STOP_FINAL_TIME", "stop.final_time_s=" + cli::FormatDouble(t)};
+      },
+      "stop at this time [s] instead of at a semicycle's end");
+  app.add_option_function<double>(
+      "--max-time", [&s](double t) { s.max_time_set = "stop.max_time_s=" + cli::FormatDouble(t); },
+      "safety limit of the semicycle stops [s] (default 20)");
 }
 
 void AddSweepFlags(CLI::App& app, cli::SweepFlags& s) {

@@ -151,6 +151,11 @@ CliStatus RunScenarioCommand(const ConnectionOptions& connection, const RunOptio
     PrintSummaryTable(std::cout, summary);
     PrintEvents(std::cout, events);
   }
+  if (summary.status() != v1::RUN_STATUS_OK) {
+    return CliError{ExitCode::kRunStatus,
+                    "the run ended " + v1::RunStatus_Name(summary.status()) +
+                        (summary.message().empty() ? std::string() : ": " + summary.message())};
+  }
   return Success();
 }
 

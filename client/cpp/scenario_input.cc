@@ -4,59 +4,15 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
 
+#include "field_text/field_assignment.h"
 #include "number_format.h"
 
 namespace swingplate::cli {
-namespace {
-
-std::string JsonQuoted(std::string_view text) {
-  std::string out = "\"";
-  for (char c : text) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buffer[8];
-          std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
-          out += buffer;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
-
-std::string JsonValue(std::string_view value) {
-  static const std::regex json_number(R"(-?(0|[1-9][0-9]*)(\.[0-9]+)?([eE][+-]?[0-9]+)?)");
-  const std::string text(value);
-  if (std::regex_match(text, json_number)) return text;
-  if (text == "true" || text == "false" || text == "null") return text;
-  // Numbers JSON spells differently (".5", "5.", "+1", "1E3") keep their value.
-  char* end = nullptr;
-  const double number = std::strtod(text.c_str(), &end);
-  if (!text.empty() && end == text.c_str() + text.size() && std::isfinite(number)) {
-    return FormatDouble(number);
-  }
-  return JsonQuoted(text);  // enum names, the preset, the label; "NaN"/"Infinity" for doubles
-}
-
-}  // namespace
 
 const std::vector<ScenarioAlias>& ScenarioAliases() {
   static const std::vector<ScenarioAlias> aliases = {
@@ -80,7 +36,10 @@ std::string ExpandAlias(std::string_view path_or_alias) {
 }
 
 bool ScenarioFlags::any() const {
-  if (!file.empty() || preset || label || !sets.empty()) return true;
+  if (!file.empty() || preset || label || !sets.empty() || !stop_sets.empty() ||
+      !max_time_set.empty()) {
+    return true;
+  }
   for (const auto& v : alias_values) {
     if (v) return true;
   }
@@ -112,46 +71,23 @@ CliStatus ParseJsonFile(const std::string& path, google::protobuf::Message* mess
   return ParseJsonInto(*text, message, Quote(path));
 }
 
-CliResult<std::string> JsonFragment(std::string_view path, std::string_view value) {
-  static const std::regex segment(R"([A-Za-z_][A-Za-z0-9_]*)");
-  std::string open, close;
-  size_t start = 0;
-  while (true) {
-    const size_t dot = path.find('.', start);
-    const std::string name(
-        path.substr(start, dot == std::string_view::npos ? path.npos : dot - start));
-    if (!std::regex_match(name, segment)) {
-      return UsageError(Quote(path) + " is not a field path (dot-separated field names)");
-    }
-    open += '{';
-    open += JsonQuoted(name);
-    open += ':';
-    close += '}';
-    if (dot == std::string_view::npos) break;
-    start = dot + 1;
-  }
-  return open + JsonValue(value) + close;
-}
-
 CliStatus ApplySet(std::string_view assignment, google::protobuf::Message* message) {
   const size_t equals = assignment.find('=');
   if (equals == std::string_view::npos || equals == 0) {
     return UsageError("--set expects path=value, got '" + std::string(assignment) + "'");
   }
   const std::string path = ExpandAlias(assignment.substr(0, equals));
-  auto fragment = JsonFragment(path, assignment.substr(equals + 1));
-  if (!fragment.ok()) return fragment.error();
-  std::unique_ptr<google::protobuf::Message> part(message->New());
-  const auto status = google::protobuf::util::JsonStringToMessage(*fragment, part.get());
-  if (!status.ok()) {
-    return UsageError("--set " + std::string(assignment) + ": " + std::string(status.message()));
-  }
-  message->MergeFrom(*part);
+  const Status merged =
+      field_text::MergeFieldValue(path, assignment.substr(equals + 1), message, "--set");
+  if (!merged.ok()) return UsageError(merged.message());
   return Success();
 }
 
 CliResult<v1::Scenario> BuildScenario(const ScenarioFlags& flags) {
   v1::Scenario scenario;
+  if (!flags.file.empty() && !std::filesystem::is_regular_file(flags.file)) {
+    return UsageError("File does not exist: " + flags.file);
+  }
   if (!flags.file.empty()) {
     if (auto parsed = ParseJsonFile(flags.file, &scenario); !parsed.ok()) return parsed.error();
   }
@@ -166,7 +102,10 @@ CliResult<v1::Scenario> BuildScenario(const ScenarioFlags& flags) {
       return set.error();
     }
   }
-  for (const auto& assignment : flags.sets) {
+  std::vector<std::string> sets = flags.stop_sets;  // the stop flags, then --set
+  if (!flags.max_time_set.empty()) sets.push_back(flags.max_time_set);
+  sets.insert(sets.end(), flags.sets.begin(), flags.sets.end());
+  for (const auto& assignment : sets) {
     if (auto set = ApplySet(assignment, &scenario); !set.ok()) return set.error();
   }
   return scenario;

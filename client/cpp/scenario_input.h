@@ -37,6 +37,8 @@ struct ScenarioFlags {
   std::vector<std::optional<double>> alias_values;  // parallel to ScenarioAliases()
   std::vector<std::string> sets;                    // "path=value"
   std::optional<std::string> label;
+  std::vector<std::string> stop_sets;  // --semicycles / --final-time as path=value
+  std::string max_time_set;            // --max-time as path=value; empty = none
 
   ScenarioFlags() : alias_values(ScenarioAliases().size()) {}
   bool any() const;
@@ -51,11 +53,8 @@ CliStatus ParseJsonInto(std::string_view json, google::protobuf::Message* messag
 // The JSON file at `path` -> message.
 CliStatus ParseJsonFile(const std::string& path, google::protobuf::Message* message);
 
-// "a.b.c" and "5e8" -> {"a":{"b":{"c":5e8}}}. The value stays a JSON number if
-// it is one, becomes true/false/null literally, and a JSON string otherwise.
-CliResult<std::string> JsonFragment(std::string_view path, std::string_view value);
-
-// Applies "path=value" to `message`.
+// Applies "path=value" to `message` (field_text::MergeFieldValue: numbers,
+// booleans, enum names, strings).
 CliStatus ApplySet(std::string_view assignment, google::protobuf::Message* message);
 
 CliResult<v1::Scenario> BuildScenario(const ScenarioFlags& flags);

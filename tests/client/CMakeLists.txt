@@ -15,7 +15,10 @@ set(env
 if(TARGET swingplate-reproduce)
   list(APPEND env SWINGPLATE_REPRODUCE=$<TARGET_FILE:swingplate-reproduce>)
 endif()
-foreach(suite run_and_sweep jobs errors reproduce tls auth)
+if(TARGET swingplate-solve)
+  list(APPEND env SWINGPLATE_SOLVE=$<TARGET_FILE:swingplate-solve>)
+endif()
+foreach(suite run_and_sweep jobs errors reproduce tls auth conventions)
   add_test(NAME client.${suite}
            COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_${suite}.py)
   set_tests_properties(client.${suite} PROPERTIES ENVIRONMENT "${env}" TIMEOUT 180)

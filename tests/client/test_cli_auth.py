@@ -43,7 +43,7 @@ def test_missing_or_unknown_token_is_refused_without_echo(token_server, tmp_path
     assert "has space" not in bad.stderr
     empty = tmp_path / "empty"
     empty.write_text("\n")
-    run_with_env(token_server, "--token-file", str(empty), "info", check=3)
+    run_with_env(token_server, "--token-file", str(empty), "info", check=2)
     # health stays open for probes
     assert run_with_env(token_server, "health", check=0).stdout.strip() == "SERVING"
 

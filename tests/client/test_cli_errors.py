@@ -1,4 +1,4 @@
-"""Usage errors and exit codes: 2 invalid flags, 3 invalid input file,
+"""Usage errors and exit codes: 2 invalid flags or input file,
 4 unreachable server, 6 rejected request (with the field violations),
 7 server limit, 1 not serving; messages that say what is wrong."""
 import json
@@ -43,10 +43,10 @@ def test_help_exits_0_and_lists_exit_codes():
     assert "sweep" in done.stdout and "4 server unreachable" in done.stdout
 
 
-def test_invalid_json_file_exits_3(tmp_path):
+def test_invalid_json_file_exits_2(tmp_path):
     bad = tmp_path / "bad.json"
     bad.write_text('{"model": {"stiffnes_n_per_m": 5e8}}')
-    done = run_cli("run", bad, "--dry-run", check=3)
+    done = run_cli("run", bad, "--dry-run", check=2)
     assert "bad.json" in done.stderr and "stiffnes_n_per_m" in done.stderr
 
 

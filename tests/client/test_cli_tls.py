@@ -41,7 +41,7 @@ def test_cli_refuses_unverified_or_plain_connections(tls_server):
     assert "cannot reach the server" in plain.stderr and "--tls" in plain.stderr
     wrong_name = run_cli("--attempts", "1", "--ca-cert", cert, "health", target=server.target, check=4)
     assert "not in peer certificate" in wrong_name.stderr
-    missing = run_cli("--ca-cert", "/no/such.pem", "health", target=server.target, check=3)
+    missing = run_cli("--ca-cert", "/no/such.pem", "health", target=server.target, check=2)
     assert "cannot read the CA certificate file" in missing.stderr
 
 
@@ -49,9 +49,9 @@ def test_cli_names_a_tls_file_that_holds_no_pem(tls_server, tmp_path):
     server, cert = tls_server
     garbage = tmp_path / "garbage.pem"
     garbage.write_text("not a certificate\n")
-    bad_ca = run_cli("--ca-cert", garbage, "health", target=server.target, check=3)
+    bad_ca = run_cli("--ca-cert", garbage, "health", target=server.target, check=2)
     assert f"the CA certificate file '{garbage}' holds no PEM CERTIFICATE" in bad_ca.stderr
-    bad_key = run_cli("--ca-cert", cert, "--cert", cert, "--key", garbage, "health", target=server.target, check=3)
+    bad_key = run_cli("--ca-cert", cert, "--cert", cert, "--key", garbage, "health", target=server.target, check=2)
     assert f"the client key file '{garbage}' holds no PEM PRIVATE KEY" in bad_key.stderr
 
 

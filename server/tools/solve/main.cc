@@ -65,8 +65,10 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"rk4", "dp45"}));
   app.add_option("--step", flags.step, "h [s] (RK4 step; DP45 first step)");
   app.add_option("--stop", flags.stop, "first_semicycle | semicycles:N | time:T");
-  app.add_option("--set", flags.sets,
-                 "path=value for any numeric scenario field or alias (repeatable)")
+  app.add_option(
+         "--set", flags.sets,
+         "path=value for any scenario field or alias: a number, an enum name, true or "
+         "false, a string (e.g. solver.integrator=INTEGRATOR_DORMAND_PRINCE_45; repeatable)")
       ->allow_extra_args(false);
   app.add_flag("--compact", compact, "print the JSON on one line");
   app.add_flag(

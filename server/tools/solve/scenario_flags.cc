@@ -6,6 +6,7 @@
 
 #include "convert/field_paths.h"
 #include "convert/scenario_conversion.h"
+#include "field_text/field_assignment.h"
 #include "text/excerpt.h"
 
 namespace swingplate::solve {
@@ -65,6 +66,27 @@ Status ApplyStop(const std::string& spec, v1::Scenario* message) {
       "--stop", "expected first_semicycle, semicycles:N or time:T, got \"" + spec + "\"");
 }
 
+// path=value: a number through SetScenarioNumber (the field's own checks:
+// whole numbers for integer fields), anything else (an enum name, true or
+// false, a string) through the same JSON-fragment merge as the `swingplate`
+// client's --set; paths and aliases as the server knows them.
+Status ApplySet(const std::string& assignment, v1::Scenario* message) {
+  const size_t eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    return Status::InvalidArgument("--set", "expected path=value, got " + Excerpt(assignment));
+  }
+  const std::string_view text = std::string_view(assignment).substr(eq + 1);
+  const std::string given = assignment.substr(0, eq);
+  if (const std::optional<double> value = ParseNumber(text)) {
+    return convert::SetScenarioNumber(message, given, *value, given);
+  }
+  std::string path = given;  // aliases name numeric fields; this is for the others
+  for (const auto& [alias, canonical] : convert::ScenarioAliases()) {
+    if (alias == given) path = canonical;
+  }
+  return field_text::MergeFieldValue(path, text, message, "--set");
+}
+
 }  // namespace
 
 Result<v1::Scenario> BuildScenarioMessage(const ScenarioFlags& flags) {
@@ -119,14 +141,7 @@ Result<v1::Scenario> BuildScenarioMessage(const ScenarioFlags& flags) {
   }
 
   for (const std::string& assignment : flags.sets) {
-    const size_t eq = assignment.find('=');
-    const std::optional<double> value =
-        eq == std::string::npos ? std::nullopt
-                                : ParseNumber(std::string_view(assignment).substr(eq + 1));
-    if (!value)
-      return Status::InvalidArgument("--set", "expected path=number, got \"" + assignment + "\"");
-    const std::string path = assignment.substr(0, eq);
-    if (Status s = convert::SetScenarioNumber(&message, path, *value, path); !s.ok()) return s;
+    if (Status s = ApplySet(assignment, &message); !s.ok()) return s;
   }
   return message;
 }

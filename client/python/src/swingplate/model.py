@@ -43,9 +43,4 @@ class ModelCatalog:
                 f"{len(self.parameter_units)} parameters, {len(self.channels)} channels)")
 
 
-def resolve(path_or_alias: str, aliases: Mapping[str, str] = MappingProxyType({})) -> str:
-    """The field path of `path_or_alias` under `aliases` (a ModelCatalog's, or none)."""
-    return aliases.get(path_or_alias, path_or_alias)
-
-
-__all__ = ["ModelCatalog", "resolve"]
+__all__ = ["ModelCatalog"]

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs every build and test dependency with apt-get (Debian 12), and the
 # dashboard's front-end library (uPlot, pinned in client/dashboard/package-lock.json)
-# with npm into client/dashboard/node_modules. Idempotent and quick when
+# with npm into client/dashboard/node_modules, and the buf CLI (tools/buf/package-lock.json)
+# into tools/buf/node_modules. Idempotent and quick when
 # everything is already installed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -46,4 +47,15 @@ if [ -f "$DASH/package-lock.json" ]; then
     echo "setup: npm ci in $DASH (uplot $locked)"
     (cd "$DASH" && npm ci --ignore-scripts --no-audit --no-fund)
   fi
+fi
+
+# The buf CLI (buf lint / buf breaking of proto/, tests/proto), exactly as locked.
+BUF_DIR=tools/buf
+locked=$(sed -n '/"node_modules\/@bufbuild\/buf"/,/}/s/.*"version": "\([^"]*\)".*/\1/p' "$BUF_DIR/package-lock.json")
+have=$("$BUF_DIR/node_modules/.bin/buf" --version 2>/dev/null || true)
+if [ -n "$locked" ] && [ "$locked" = "$have" ]; then
+  echo "setup: buf $have already installed in $BUF_DIR"
+else
+  echo "setup: npm ci in $BUF_DIR (buf $locked)"
+  (cd "$BUF_DIR" && npm ci --ignore-scripts --no-audit --no-fund)
 fi

@@ -1,5 +1,5 @@
 include(GoogleTest)
-set(_suites common solver convert service client python deploy dashboard)
+set(_suites common solver convert service client python deploy dashboard proto)
 if(SWINGPLATE_SOLVER_ONLY)
   set(_suites common solver)
 endif()

@@ -39,7 +39,7 @@ void HistoryCsvWriter::WriteHeader(const v1::StreamHeader& header) {
   channels_ = header.channels_size();
   for (int c = 0; c < channels_; ++c) {
     const auto& channel = header.channels(c);
-    out_ << (c ? "," : "") << CsvField(channel.name() + " [" + channel.unit() + "]");
+    out_ << (c ? "," : "") << CsvField(CsvHeader(channel.name(), channel.unit()));
   }
   out_ << "\n";
 }

@@ -10,7 +10,7 @@
 
 namespace swingplate::cli {
 
-CliStatus InfoCommand(const ConnectionOptions& connection, bool json) {
+CliResult<v1::ModelInfo> FetchModelInfo(const ConnectionOptions& connection) {
   auto channel = CreateChannel(connection);
   if (!channel.ok()) return channel.error();
   auto stub = v1::SimulationService::NewStub(*channel);
@@ -20,6 +20,21 @@ CliStatus InfoCommand(const ConnectionOptions& connection, bool json) {
   if (auto status = stub->GetModelInfo(&context, v1::GetModelInfoRequest(), &info); !status.ok()) {
     return RpcError(status, "GetModelInfo", connection.target);
   }
+  return info;
+}
+
+CliResult<std::map<std::string, std::string>> ParameterUnits(const ConnectionOptions& connection) {
+  auto info = FetchModelInfo(connection);
+  if (!info.ok()) return info.error();
+  std::map<std::string, std::string> units;
+  for (const auto& p : info->parameters()) units[p.field()] = p.unit();
+  return units;
+}
+
+CliStatus InfoCommand(const ConnectionOptions& connection, bool json) {
+  auto fetched = FetchModelInfo(connection);
+  if (!fetched.ok()) return fetched.error();
+  const v1::ModelInfo& info = *fetched;
   if (json) {
     std::cout << ToJson(info, true) << "\n";
     return Success();

@@ -7,14 +7,21 @@
 // Thread safety: commands; call from main().
 #pragma once
 
+#include <map>
 #include <string>
 
 #include "channel_factory.h"
 #include "cli_result.h"
+#include "swingplate/v1/service.pb.h"
 
 namespace swingplate::cli {
 
 CliStatus InfoCommand(const ConnectionOptions& connection, bool json);
+
+// The server's ModelInfo (GetModelInfo), and its parameters' units by field
+// path (the units of sweep axes in CSV headers).
+CliResult<v1::ModelInfo> FetchModelInfo(const ConnectionOptions& connection);
+CliResult<std::map<std::string, std::string>> ParameterUnits(const ConnectionOptions& connection);
 
 struct HealthOptions {
   std::string service;  // "" = the whole server

@@ -11,6 +11,7 @@
 #include <random>
 #include <thread>
 
+#include "info_command.h"
 #include "point_writers.h"
 #include "progress_bar.h"
 #include "rpc_error.h"
@@ -84,15 +85,25 @@ std::string RandomRequestId() {
 // Output file / stdout plus a point writer for `options` (none: no writer).
 class JobOutput {
  public:
-  CliStatus Open(const JobOutputOptions& options) {
+  // Rows by point index from `first_index` unless options.order is "arrival".
+  CliStatus Open(const JobOutputOptions& options, const ConnectionOptions& connection,
+                 uint64_t first_index = 0) {
     if (options.format == "none") return Success();
+    PointWriterOptions writing{options.columns, {}};
+    if (options.format == "csv") {
+      auto units = ParameterUnits(connection);
+      if (!units.ok()) return units.error();
+      writing.units = std::move(*units);
+    }
     if (!options.output.empty()) {
       file_.open(options.output);
       if (!file_) return InputError("cannot write '" + options.output + "'");
     }
-    auto writer = MakePointWriter(options.format, options.output.empty() ? std::cout : file_);
+    auto writer =
+        MakePointWriter(options.format, options.output.empty() ? std::cout : file_, writing);
     if (!writer.ok()) return writer.error();
-    writer_ = std::move(*writer);
+    writer_ = options.order == "arrival" ? std::move(*writer)
+                                         : InIndexOrder(std::move(*writer), first_index);
     path_ = options.output;
     return Success();
   }
@@ -165,7 +176,7 @@ CliStatus OnJob(const ConnectionOptions& connection,
 CliStatus Watch(grpc::Channel& channel, v1::JobService::Stub& stub,
                 const ConnectionOptions& connection, const JobWatchOptions& options) {
   JobOutput output;
-  if (auto opened = output.Open(options.output); !opened.ok()) return opened.error();
+  if (auto opened = output.Open(options.output, connection); !opened.ok()) return opened.error();
   ProgressBar progress(std::cerr, IsTerminal(std::cerr), "job");
   uint64_t from = options.from_index;
   v1::Job job;
@@ -347,7 +358,9 @@ CliStatus JobResultsCommand(const ConnectionOptions& connection, const JobResult
   auto jobs = Connect(connection);
   if (!jobs.ok()) return jobs.error();
   JobOutput output;
-  if (auto opened = output.Open(options.output); !opened.ok()) return opened.error();
+  if (auto opened = output.Open(options.output, connection, options.start_index); !opened.ok()) {
+    return opened.error();
+  }
   v1::GetJobResultsRequest request;
   request.set_job_id(options.job_id);
   request.set_start_index(options.start_index);

@@ -23,6 +23,8 @@ struct JobOutputOptions {
   std::string format = "table";  // csv, jsonl, table, or none (watch: progress only)
   std::string output;            // file; empty = stdout
   bool quiet = false;
+  std::vector<std::string> columns;  // csv summary columns; empty = all
+  std::string order = "index";       // rows by point index, or "arrival" (watch)
 };
 
 struct JobSubmitOptions {

@@ -124,6 +124,12 @@ void AddOutputFlags(CLI::App& app, cli::JobOutputOptions& o, const char* default
       ->capture_default_str();
   app.add_option("--output,-o", o.output, "write the results to this file (default: stdout)");
   app.add_flag("--quiet,-q", o.quiet, "no progress on stderr");
+  app.add_option("--columns", o.columns,
+                 "csv: the summary columns, comma-separated (default: all; see the header)")
+      ->delimiter(',');
+  app.add_option("--order", o.order, "rows by point index (default), or as they arrive (arrival)")
+      ->check(CLI::IsMember({"index", "arrival"}))
+      ->capture_default_str();
 }
 
 int Report(const cli::CliStatus& status) {
@@ -198,6 +204,10 @@ int main(int argc, char** argv) {
       "--history-max-samples", [&](uint64_t v) { sweep.run.history.set_max_samples(v); },
       "attach a decimated history of at most this many samples to each point (jsonl)");
   sweep_cmd->add_flag("--quiet,-q", sweep.quiet, "no progress on stderr");
+  sweep_cmd
+      ->add_option("--columns", sweep.columns,
+                   "csv: the summary columns, comma-separated (default: all; see the header)")
+      ->delimiter(',');
   sweep_cmd->add_flag("--dry-run", sweep.dry_run,
                       "print the sweep spec that would be sent and stop");
   sweep_cmd->callback([&] {

@@ -20,28 +20,56 @@ std::string ParameterText(const v1::PointResult& point, const std::string& field
 
 class CsvPointWriter : public PointWriter {
  public:
-  explicit CsvPointWriter(std::ostream& out) : out_(out) {}
+  CsvPointWriter(std::ostream& out, std::vector<const SummaryColumn*> columns,
+                 std::map<std::string, std::string> units)
+      : out_(out), columns_(std::move(columns)), units_(std::move(units)) {}
   void Write(const v1::PointResult& point) override {
     if (!header_written_) {
       for (const auto& p : point.parameters()) fields_.push_back(p.field());
       out_ << "index";
-      for (const auto& f : fields_) out_ << "," << CsvField(f);
-      for (const auto& c : SummaryColumns()) out_ << "," << c.name;
+      for (const auto& f : fields_) {
+        const auto unit = units_.find(f);
+        out_ << "," << CsvField(CsvHeader(f, unit == units_.end() ? "" : unit->second));
+      }
+      for (const auto* c : columns_) out_ << "," << CsvField(CsvHeader(c->name, c->unit));
       out_ << "\n";
       header_written_ = true;
     }
     out_ << point.index();
     for (const auto& f : fields_) out_ << "," << ParameterText(point, f);
-    for (const auto& c : SummaryColumns()) out_ << "," << CsvField(c.text(point.summary()));
+    for (const auto* c : columns_) out_ << "," << CsvField(c->text(point.summary()));
     out_ << "\n";
   }
   void Finish() override { out_.flush(); }
 
  private:
   std::ostream& out_;
+  std::vector<const SummaryColumn*> columns_;
+  std::map<std::string, std::string> units_;
   bool header_written_ = false;
   std::vector<std::string> fields_;
 };
+
+// The chosen summary columns (all when none are named), or a usage error.
+CliResult<std::vector<const SummaryColumn*>> ChooseColumns(const std::vector<std::string>& names) {
+  std::vector<const SummaryColumn*> chosen;
+  for (const auto& c : SummaryColumns()) {
+    if (names.empty()) chosen.push_back(&c);
+  }
+  for (const auto& name : names) {
+    const SummaryColumn* found = nullptr;
+    for (const auto& c : SummaryColumns()) {
+      if (c.name == name) found = &c;
+    }
+    if (found == nullptr) {
+      std::string known;
+      for (const auto& c : SummaryColumns()) known += (known.empty() ? "" : ", ") + c.name;
+      return UsageError("--columns: no column " + Quote(name) + " (columns: " + known + ")");
+    }
+    chosen.push_back(found);
+  }
+  return chosen;
+}
 
 class JsonLinesPointWriter : public PointWriter {
  public:
@@ -123,9 +151,18 @@ std::string CsvField(const std::string& text) {
   return quoted + "\"";
 }
 
+std::string CsvHeader(const std::string& name, const std::string& unit) {
+  return unit.empty() ? name : name + " [" + unit + "]";
+}
+
 CliResult<std::unique_ptr<PointWriter>> MakePointWriter(const std::string& format,
-                                                        std::ostream& out) {
-  if (format == "csv") return std::unique_ptr<PointWriter>(new CsvPointWriter(out));
+                                                        std::ostream& out,
+                                                        const PointWriterOptions& options) {
+  auto columns = ChooseColumns(options.columns);
+  if (!columns.ok()) return columns.error();
+  if (format == "csv") {
+    return std::unique_ptr<PointWriter>(new CsvPointWriter(out, *columns, options.units));
+  }
   if (format == "jsonl") return std::unique_ptr<PointWriter>(new JsonLinesPointWriter(out));
   if (format == "table") return std::unique_ptr<PointWriter>(new TablePointWriter(out));
   return UsageError("--format must be csv, jsonl or table, not '" + format + "'");

@@ -1,5 +1,9 @@
 // Point writers: sweep and job results, one row per point, as
-//   csv    index, the axis values (canonical field paths), then SummaryColumns();
+//   csv    index, the axis values (canonical field paths), then SummaryColumns()
+//          (or the --columns chosen among them). Headers follow the CSV
+//          convention of every CSV the CLI writes (history too): a column's
+//          name, then " [unit]" where it has a unit (axes: ModelInfo's
+//          parameter units; summary values: the proto's units);
 //   jsonl  one PointResult per line in the proto JSON mapping (every field);
 //   table  aligned columns for a terminal (a few summary values).
 // Points from concurrent calls arrive in any order; InIndexOrder() wraps a
@@ -13,6 +17,7 @@
 #include <memory>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "cli_result.h"
 #include "swingplate/v1/service.pb.h"
@@ -26,9 +31,18 @@ class PointWriter {
   virtual void Finish() {}
 };
 
-// `format`: csv, jsonl or table.
+struct PointWriterOptions {
+  std::vector<std::string> columns;          // summary columns of the csv; empty = all
+  std::map<std::string, std::string> units;  // axis field path -> unit, for the csv header
+};
+
+// `format`: csv, jsonl or table. An unknown column is a usage error listing the known ones.
 CliResult<std::unique_ptr<PointWriter>> MakePointWriter(const std::string& format,
-                                                        std::ostream& out);
+                                                        std::ostream& out,
+                                                        const PointWriterOptions& options = {});
+
+// "name" or "name [unit]": the CSV header convention.
+std::string CsvHeader(const std::string& name, const std::string& unit);
 
 // Rows by index starting at `first_index`; Finish() writes any rows left (gaps skipped).
 std::unique_ptr<PointWriter> InIndexOrder(std::unique_ptr<PointWriter> writer,

@@ -30,29 +30,35 @@ const std::vector<SummaryColumn>& SummaryColumns() {
   static const std::vector<SummaryColumn> columns = [] {
     std::vector<SummaryColumn> c = {
         {"status", [](const S& s) { return RunStatusName(s.status()); }},
-        {"tau_s", [](const S& s) { return FormatDouble(s.tau_s()); }},
-        {"tau_last_step_s", [](const S& s) { return FormatDouble(s.tau_last_step_s()); }},
-        {"phi1_tau_deg", [](const S& s) { return FormatDouble(s.phi1_tau_deg()); }},
-        {"delta_phi1_percent", [](const S& s) { return FormatDouble(s.delta_phi1_percent()); }},
-        {"max_phi1_dot_rad_s", [](const S& s) { return FormatDouble(s.max_phi1_dot_rad_s()); }},
+        {"tau_s", [](const S& s) { return FormatDouble(s.tau_s()); }, "s"},
+        {"tau_last_step_s", [](const S& s) { return FormatDouble(s.tau_last_step_s()); }, "s"},
+        {"phi1_tau_deg", [](const S& s) { return FormatDouble(s.phi1_tau_deg()); }, "deg"},
+        {"delta_phi1_percent", [](const S& s) { return FormatDouble(s.delta_phi1_percent()); },
+         "%"},
+        {"max_phi1_dot_rad_s", [](const S& s) { return FormatDouble(s.max_phi1_dot_rad_s()); },
+         "rad/s"},
     };
     for (const char* member : {"N2", "N4", "N6"}) {
-      c.push_back({std::string("members.") + member + ".maximum_n", [member](const S& s) {
+      c.push_back({std::string("members.") + member + ".maximum_n",
+                   [member](const S& s) {
                      const auto* m = FindMember(s, member);
                      return m ? FormatDouble(m->maximum_n()) : std::string();
-                   }});
+                   },
+                   "N"});
     }
     for (const char* force : {"N2"}) {
-      c.push_back({std::string("forces.") + force + ".min", [force](const S& s) {
+      c.push_back({std::string("forces.") + force + ".min",
+                   [force](const S& s) {
                      const auto* f = FindForce(s, force);
                      return f ? FormatDouble(f->min()) : std::string();
-                   }});
+                   },
+                   "N"});
     }
     c.push_back({"initial.holding_force_n",
-                 [](const S& s) { return FormatDouble(s.initial().holding_force_n()); }});
+                 [](const S& s) { return FormatDouble(s.initial().holding_force_n()); }, "N"});
     c.push_back({"stats.steps", [](const S& s) { return std::to_string(s.stats().steps()); }});
     c.push_back({"stats.energy_balance_error_j",
-                 [](const S& s) { return FormatDouble(s.stats().energy_balance_error_j()); }});
+                 [](const S& s) { return FormatDouble(s.stats().energy_balance_error_j()); }, "J"});
     c.push_back({"message", [](const S& s) { return s.message(); }});
     c.push_back({"label", [](const S& s) { return s.label(); }});
     return c;

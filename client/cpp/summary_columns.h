@@ -17,6 +17,7 @@ namespace swingplate::cli {
 struct SummaryColumn {
   std::string name;
   std::function<std::string(const v1::Summary&)> text;
+  std::string unit = {};  // as in the proto's comments; "" for text and counts
 };
 
 const std::vector<SummaryColumn>& SummaryColumns();

@@ -8,10 +8,15 @@
 namespace swingplate::cli {
 namespace {
 
+// printf into a string of the needed length: a long message or label is
+// printed whole, never cut at a buffer's size.
 template <typename... Args>
 std::string Format(const char* format, Args... args) {
-  char line[512];
-  std::snprintf(line, sizeof line, format, args...);
+  const int size = std::snprintf(nullptr, 0, format, args...);
+  if (size <= 0) return {};
+  std::string line(static_cast<size_t>(size) + 1, '\0');
+  std::snprintf(line.data(), line.size(), format, args...);
+  line.pop_back();
   return line;
 }
 

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "info_command.h"
 #include "point_writers.h"
 #include "progress_bar.h"
 #include "sweep_plan.h"
@@ -25,7 +26,13 @@ CliStatus SweepCommand(const ConnectionOptions& connection, const SweepOptions& 
     if (!file) return InputError("cannot write '" + options.output + "'");
   }
   std::ostream& out = options.output.empty() ? std::cout : file;
-  auto writer = MakePointWriter(options.format, out);
+  PointWriterOptions writing{options.columns, {}};
+  if (options.format == "csv") {
+    auto units = ParameterUnits(connection);
+    if (!units.ok()) return units.error();
+    writing.units = std::move(*units);
+  }
+  auto writer = MakePointWriter(options.format, out, writing);
   if (!writer.ok()) return writer.error();
   auto ordered = InIndexOrder(std::move(*writer));
 

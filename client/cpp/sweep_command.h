@@ -18,9 +18,10 @@ struct SweepOptions {
   SweepFlags sweep;
   SweepRunOptions run;
   std::string format = "csv";
-  std::string output;    // file; empty = stdout
-  bool quiet = false;    // no progress
-  bool dry_run = false;  // print the SweepSpec and its chunk plan, call nothing
+  std::string output;                // file; empty = stdout
+  bool quiet = false;                // no progress
+  bool dry_run = false;              // print the SweepSpec and its chunk plan, call nothing
+  std::vector<std::string> columns;  // csv summary columns; empty = all
 };
 
 CliStatus SweepCommand(const ConnectionOptions& connection, const SweepOptions& options);

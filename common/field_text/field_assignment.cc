@@ -92,7 +92,8 @@ Status MergeFieldValue(std::string_view path, std::string_view value,
   std::unique_ptr<google::protobuf::Message> part(message->New());
   const auto status = google::protobuf::util::JsonStringToMessage(*fragment, part.get());
   if (!status.ok()) {
-    return Status::InvalidArgument(flag, Excerpt(assignment) + ": " + std::string(status.message()));
+    return Status::InvalidArgument(flag,
+                                   Excerpt(assignment) + ": " + std::string(status.message()));
   }
   message->MergeFrom(*part);
   return Status::Ok();

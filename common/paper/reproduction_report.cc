@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <iomanip>
 #include <sstream>
 
 namespace swingplate::paper {
@@ -138,12 +139,13 @@ std::string ToText(const Reproduction& r, const std::string& suffix) {
                 "agreement");
   o << line;
   for (const FigureRow& row : r.rows) {
-    std::snprintf(
-        line, sizeof line, "%-4s %-46.46s %-44.44s %12.7g %12.7g %10.3g %12.7g %10.3g  %s\n",
-        row.item.c_str(), row.quantity.c_str(), row.condition.c_str(), row.paper, row.computed[0],
-        row.computed[0] - row.paper, row.computed[1], row.computed[1] - row.paper,
-        row.tolerance > 0 ? (Verdict(row, 0) + " / " + Verdict(row, 1)).c_str() : "info");
-    o << line;
+    // Texts wider than their column widen the row instead of being cut.
+    o << std::left << std::setw(4) << row.item << ' ' << std::setw(46) << row.quantity << ' '
+      << std::setw(44) << row.condition << std::right;
+    std::snprintf(line, sizeof line, " %12.7g %12.7g %10.3g %12.7g %10.3g  ", row.paper,
+                  row.computed[0], row.computed[0] - row.paper, row.computed[1],
+                  row.computed[1] - row.paper);
+    o << line << (row.tolerance > 0 ? Verdict(row, 0) + " / " + Verdict(row, 1) : "info") << "\n";
   }
   std::snprintf(line, sizeof line, "%ld scenarios in %.2f s%s\n", r.scenarios, r.wall_seconds,
                 suffix.c_str());

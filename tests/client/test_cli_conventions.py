@@ -73,3 +73,28 @@ def test_set_takes_the_same_values_in_both_tools():
                        ("model.bogus=x", "bogus")):
         assert named in run_cli("run", "--set", bad, "--dry-run", check=2).stderr
         assert named in solve("--set", bad, "--print-resolved", check=2).stderr
+
+
+def csv_rows(text):
+    import csv
+    import io
+    return list(csv.reader(io.StringIO(text)))
+
+
+def test_sweep_and_job_csv_choose_columns_and_carry_units(cli):
+    axes = ["--preset", "paper_reproduction", "--axis", "c=1e8,3e8,5e8", "--axis", "D=0.05,0.1"]
+    rows = csv_rows(cli("sweep", *axes, "-q", "--columns", "status,delta_phi1_percent,stats.steps").stdout)
+    assert rows[0] == ["index", "model.stiffness_n_per_m [N/m]", "model.damping_factor [1]", "status",
+                       "delta_phi1_percent [%]", "stats.steps"]
+    assert len(rows) == 7 and all(len(r) == 6 for r in rows) and rows[1][3] == "OK"
+    job_id = cli("jobs", "submit", *axes).stdout.strip()
+    watched = csv_rows(cli("jobs", "watch", job_id, "-f", "csv", "--columns", "tau_s,status").stdout)
+    assert watched[0] == ["index", "model.stiffness_n_per_m [N/m]", "model.damping_factor [1]", "tau_s [s]",
+                          "status"]
+    assert [int(r[0]) for r in watched[1:]] == list(range(6))
+    arrival = csv_rows(cli("jobs", "watch", job_id, "-f", "csv", "--order", "arrival").stdout)
+    assert sorted(int(r[0]) for r in arrival[1:]) == list(range(6))
+    stored = csv_rows(cli("jobs", "results", job_id, "--columns", "tau_s,status").stdout)
+    assert stored == watched
+    bad = cli("sweep", *axes, "-q", "--columns", "tau", check=2)
+    assert "no column 'tau'" in bad.stderr and "delta_phi1_percent" in bad.stderr

@@ -16,7 +16,7 @@ def test_job_lifecycle(cli, tmp_path):
     assert re.fullmatch(r"[\w-]+", job_id)
     watched = cli("jobs", "watch", job_id, "-f", "csv")
     rows = list(csv.DictReader(io.StringIO(watched.stdout)))
-    assert sorted(int(r["index"]) for r in rows) == list(range(15))
+    assert [int(r["index"]) for r in rows] == list(range(15))  # by point index, not by arrival
     assert f"job {job_id} SUCCEEDED, 15/15 points" in watched.stderr
     status = cli("jobs", "status", job_id).stdout
     assert "SUCCEEDED" in status and "15/15 points" in status and "(cli test)" in status

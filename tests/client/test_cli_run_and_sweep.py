@@ -60,11 +60,13 @@ def test_sweep_csv(cli, tmp_path):
     assert "wrote 21 points" in done.stderr
     rows = list(csv.DictReader(out.open()))
     assert [int(r["index"]) for r in rows] == list(range(21))
-    assert list(rows[0])[:3] == ["index", "model.stiffness_n_per_m", "model.delta_l_m"]
-    assert "delta_phi1_percent" in rows[0] and "members.N2.maximum_n" in rows[0]
-    assert [float(r["model.stiffness_n_per_m"]) for r in rows[::3]] == [5e7, 1.5e8, 2.5e8, 3.5e8, 4.5e8, 5.5e8, 6.5e8]
-    flat = [float(r["delta_phi1_percent"]) for r in rows if float(r["model.delta_l_m"]) == 0]
-    rising = [float(r["delta_phi1_percent"]) for r in rows if float(r["model.delta_l_m"]) > 0]
+    # Headers: name [unit], as in the history CSV (units of axes from ModelInfo).
+    assert list(rows[0])[:3] == ["index", "model.stiffness_n_per_m [N/m]", "model.delta_l_m [m]"]
+    assert "delta_phi1_percent [%]" in rows[0] and "members.N2.maximum_n [N]" in rows[0] and "status" in rows[0]
+    c, dl, dphi = "model.stiffness_n_per_m [N/m]", "model.delta_l_m [m]", "delta_phi1_percent [%]"
+    assert [float(r[c]) for r in rows[::3]] == [5e7, 1.5e8, 2.5e8, 3.5e8, 4.5e8, 5.5e8, 6.5e8]
+    flat = [float(r[dphi]) for r in rows if float(r[dl]) == 0]
+    rising = [float(r[dphi]) for r in rows if float(r[dl]) > 0]
     assert all(abs(d - 21.92) < 0.01 for d in flat) and rising == sorted(rising) and rising[-1] > 60
 
 

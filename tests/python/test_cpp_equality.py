@@ -61,7 +61,7 @@ def test_sweep_csv_equals_the_python_sweep(client, server):
     py = client.sweep(base={"preset": "paper_reproduction"},
                       axes={"stiffness": swingplate.linear(5e7, 6.5e8, 20), "dl": [-1e-4, 0.0, 1e-4]})
     assert [int(r["index"]) for r in rows] == list(range(60))
-    assert [float(r["model.stiffness_n_per_m"]) for r in rows] == list(py.parameter("stiffness"))
-    assert [float(r["delta_phi1_percent"]) for r in rows] == list(py.column("delta_phi1_percent"))
-    assert [float(r["members.N2.maximum_n"]) for r in rows] == list(py.column("members.N2.maximum_n"))
+    assert [float(r["model.stiffness_n_per_m [N/m]"]) for r in rows] == list(py.parameter("stiffness"))
+    assert [float(r["delta_phi1_percent [%]"]) for r in rows] == list(py.column("delta_phi1_percent"))
+    assert [float(r["members.N2.maximum_n [N]"]) for r in rows] == list(py.column("members.N2.maximum_n"))
     assert {r["status"] for r in rows} == {"OK"}

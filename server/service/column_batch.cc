@@ -66,6 +66,25 @@ void ToWireLayout(v1::SampleBatch* batch, size_t channels) {
   batch->set_data(std::move(wire));
 }
 
+void ToChannelValues(v1::SampleBatch* batch, const std::vector<v1::ChannelDescriptor>& channels) {
+  const size_t count = batch->count();
+  const std::string& data = batch->data();
+  if (data.size() != count * channels.size() * sizeof(double)) return;  // not ours to repair
+  for (size_t c = 0; c < channels.size(); ++c) {
+    v1::ChannelValues& column = *batch->add_columns();
+    column.set_channel(channels[c].name());
+    column.mutable_values()->Resize(static_cast<int>(count), 0.0);
+    const char* in = data.data() + c * count * sizeof(double);
+    for (size_t i = 0; i < count; ++i) {
+      uint64_t bits = 0;
+      for (int b = 0; b < 8; ++b)  // little-endian on the wire
+        bits |= uint64_t{static_cast<unsigned char>(in[i * 8 + static_cast<size_t>(b)])} << (8 * b);
+      column.set_values(static_cast<int>(i), std::bit_cast<double>(bits));
+    }
+  }
+  batch->clear_data();
+}
+
 void PackColumns(const std::vector<std::vector<double>>& columns, uint32_t stride,
                  v1::SampleBatch* batch) {
   if (stride == 0) stride = 1;

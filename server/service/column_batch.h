@@ -49,6 +49,11 @@ class ColumnBatch {
 // doubles, channel-major.
 void ToWireLayout(v1::SampleBatch* batch, size_t channels);
 
+// Moves the wire-format data of `batch` into batch->columns, one
+// ChannelValues per name of `channels` (HistoryOptions.layout =
+// SAMPLE_LAYOUT_COLUMNS); data is left empty.
+void ToChannelValues(v1::SampleBatch* batch, const std::vector<v1::ChannelDescriptor>& channels);
+
 // Packs every `stride`-th value of equally long columns into `batch`.
 void PackColumns(const std::vector<std::vector<double>>& columns, uint32_t stride,
                  v1::SampleBatch* batch);

@@ -27,6 +27,13 @@ HistoryLayout ParseHistoryOptions(const v1::HistoryOptions& options, std::string
   HistoryLayout layout;
   layout.decimation = std::max<uint32_t>(1, options.decimation());
   layout.max_samples = options.max_samples();
+  layout.channel_values = options.layout() == v1::SAMPLE_LAYOUT_COLUMNS;
+  if (options.layout() != v1::SAMPLE_LAYOUT_UNSPECIFIED &&
+      options.layout() != v1::SAMPLE_LAYOUT_PACKED && !layout.channel_values) {
+    violations->Add(JoinFieldPath(prefix, "layout"),
+                    "must be SAMPLE_LAYOUT_PACKED or SAMPLE_LAYOUT_COLUMNS, not " +
+                        std::to_string(static_cast<int>(options.layout())));
+  }
   if (options.channels().empty()) {
     for (int c = 0; c < kNumChannels; ++c) layout.channels.push_back(c);
     return layout;

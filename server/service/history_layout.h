@@ -20,9 +20,10 @@
 namespace swingplate::service {
 
 struct HistoryLayout {
-  std::vector<int> channels;  // solver Channel indices in column order
-  uint32_t decimation = 1;    // requested k (>= 1)
-  uint64_t max_samples = 0;   // 0: no maximum
+  std::vector<int> channels;    // solver Channel indices in column order
+  uint32_t decimation = 1;      // requested k (>= 1)
+  uint64_t max_samples = 0;     // 0: no maximum
+  bool channel_values = false;  // SAMPLE_LAYOUT_COLUMNS: SampleBatch.columns, not data
 
   std::vector<v1::ChannelDescriptor> Descriptors() const;
 };

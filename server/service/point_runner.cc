@@ -118,6 +118,9 @@ grpc::Status RunPoint(const SweepPlan& plan, uint64_t index, const PointOptions&
   if (bytes + kPointOverheadBytes > options.limits.max_message_bytes) {
     return TooLarge(index, bytes, options.limits);
   }
+  if (layout.channel_values) {
+    ToChannelValues(samples, {history->channels().begin(), history->channels().end()});
+  }
   return grpc::Status::OK;
 }
 

@@ -43,6 +43,9 @@ uint32_t DefaultBatchSize(size_t channels) {
 }
 // Bytes a SampleBatch message adds to its data (tags, sequence, counts).
 constexpr uint64_t kBatchOverheadBytes = 64;
+// SAMPLE_LAYOUT_COLUMNS: each channel's list adds its name (at most 19
+// characters) and field tags and lengths, under 48 bytes.
+constexpr uint64_t kChannelValuesOverheadBytes = 48;
 // Events held for the batch that reaches their step: beyond this many the
 // partial batch leaves early (~200 KiB per stream at most).
 constexpr size_t kMaxPendingEvents = 4096;
@@ -400,7 +403,8 @@ void BeginSimulate(const v1::SimulateRequest& request, const ServiceEnvironment&
     return;
   }
   const uint64_t batch_bytes =
-      uint64_t{batch_size} * layout.channels.size() * sizeof(double) + kBatchOverheadBytes;
+      uint64_t{batch_size} * layout.channels.size() * sizeof(double) + kBatchOverheadBytes +
+      (layout.channel_values ? kChannelValuesOverheadBytes * layout.channels.size() : 0);
   if (batch_bytes > env.limits.max_message_bytes) {
     outlet->Close(ResourceExhausted(
         "max_message_bytes", "a batch of " + std::to_string(batch_size) + " samples x " +
@@ -410,9 +414,14 @@ void BeginSimulate(const v1::SimulateRequest& request, const ServiceEnvironment&
     return;
   }
   // Batches leave the solver row-major; the writing thread transposes them.
-  outlet->SetPrepare([channels = layout.channels.size()](v1::SimulateResponse* response) {
-    if (response->has_batch()) ToWireLayout(response->mutable_batch(), channels);
-  });
+  outlet->SetPrepare(
+      [channels = layout.channels.size(),
+       names = layout.channel_values ? layout.Descriptors() : std::vector<v1::ChannelDescriptor>()](
+          v1::SimulateResponse* response) {
+        if (!response->has_batch()) return;
+        ToWireLayout(response->mutable_batch(), channels);
+        if (!names.empty()) ToChannelValues(response->mutable_batch(), names);
+      });
   auto call = std::make_shared<SimulateCall>(
       env, std::move(scenario).value(), request.scenario(), std::move(layout), batch_size,
       static_cast<int64_t>(std::llround(latency_s * 1e9)), request.resume_from_sample(),

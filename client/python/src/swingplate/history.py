@@ -20,7 +20,14 @@ from swingplate.v1 import scenario_pb2, service_pb2
 
 
 def batch_array(batch: service_pb2.SampleBatch, channel_count: int) -> np.ndarray:
-    """The batch as a read-only (channels, count) float64 array (no copy of the bytes)."""
+    """The batch as a read-only (channels, count) float64 array (no copy of
+    the bytes); a batch in HistoryOptions.layout SAMPLE_LAYOUT_COLUMNS (one
+    list per channel) as a new array."""
+    if batch.columns:
+        if len(batch.columns) != channel_count or any(len(c.values) != batch.count for c in batch.columns):
+            raise ProtocolError(f"sample batch {batch.sequence} has {len(batch.columns)} channel lists, "
+                                f"expected {channel_count} of {batch.count} values")
+        return np.array([c.values for c in batch.columns], dtype=float).reshape(channel_count, batch.count)
     data = batch.data
     if len(data) != 8 * batch.count * channel_count:
         raise ProtocolError(

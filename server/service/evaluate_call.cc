@@ -233,7 +233,7 @@ class EvaluateReactor final : public grpc::ServerUnaryReactor {
 
   grpc::Status BuildResponse() {
     // Derivatives read the base summaries before they move into the response.
-    std::vector<std::vector<double>> derivatives(base_runs_.size());
+    std::vector<std::vector<v1::Sensitivity>> derivatives(base_runs_.size());
     for (const DerivativePlan& d : derivatives_) derivatives[d.scenario].push_back(Derivative(d));
     std::vector<size_t> next(base_runs_.size(), 0);
     std::vector<v1::EvaluateResult*> results;
@@ -244,9 +244,9 @@ class EvaluateReactor final : public grpc::ServerUnaryReactor {
     }
     for (const DerivativePlan& d : derivatives_) {
       v1::Sensitivity* s = results[d.scenario]->add_sensitivities();
+      *s = std::move(derivatives[d.scenario][next[d.scenario]++]);
       s->set_output(request_.sensitivity().outputs(d.output));
       s->set_parameter(request_.sensitivity().parameters(d.parameter));
-      s->set_derivative(derivatives[d.scenario][next[d.scenario]++]);
     }
     const uint64_t bytes = response_->ByteSizeLong();
     if (bytes > env_.limits.max_message_bytes) {
@@ -258,16 +258,37 @@ class EvaluateReactor final : public grpc::ServerUnaryReactor {
     return grpc::Status::OK;
   }
 
-  double Derivative(const DerivativePlan& d) const {
-    const v1::Summary& plus = runs_[d.plus].summary;
-    const v1::Summary& minus = runs_[d.minus].summary;
-    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-    if (plus.status() != v1::RUN_STATUS_OK || minus.status() != v1::RUN_STATUS_OK) return kNaN;
+  // The difference quotient, or NaN with the reason: a perturbed run that
+  // did not end OK, or an output it does not report.
+  v1::Sensitivity Derivative(const DerivativePlan& d) const {
+    v1::Sensitivity result;
+    result.set_step(d.plus_value - d.minus_value);
+    result.set_derivative(std::numeric_limits<double>::quiet_NaN());
     const std::string& output = request_.sensitivity().outputs(d.output);
-    Result<double> up = convert::GetSummaryNumber(plus, output, "output");
-    Result<double> down = convert::GetSummaryNumber(minus, output, "output");
-    if (!up.ok() || !down.ok()) return kNaN;
-    return (*up - *down) / (d.plus_value - d.minus_value);
+    const std::string& parameter = request_.sensitivity().parameters(d.parameter);
+    const std::pair<size_t, double> sides[] = {{d.plus, d.plus_value}, {d.minus, d.minus_value}};
+    double values[2] = {0, 0};
+    for (int side = 0; side < 2; ++side) {
+      const v1::Summary& run = runs_[sides[side].first].summary;
+      const std::string which =
+          "the run with " + parameter + " = " + FormatNumber(sides[side].second);
+      if (run.status() != v1::RUN_STATUS_OK) {
+        result.set_status(run.status());
+        result.set_message(which + " ended " + v1::RunStatus_Name(run.status()) +
+                           (run.message().empty() ? "" : ": " + run.message()));
+        return result;
+      }
+      Result<double> value = convert::GetSummaryNumber(run, output, "output");
+      if (!value.ok()) {
+        result.set_status(v1::RUN_STATUS_INVALID);
+        result.set_message(which + " reports no " + output + ": " + value.status().message());
+        return result;
+      }
+      values[side] = *value;
+    }
+    result.set_status(v1::RUN_STATUS_OK);
+    result.set_derivative((values[0] - values[1]) / (d.plus_value - d.minus_value));
+    return result;
   }
 
   void FinishWith(grpc::Status status) {

@@ -28,9 +28,11 @@ uint64_t SumOfStringFields(const Strings& strings) {
 }
 
 // A Sensitivity in EvaluateResult.sensitivities without its names: the
-// field's tag, the message length (at least one byte) and the derivative
-// (tag + 8 bytes).
-constexpr uint64_t kSensitivityFixedBytes = 1 + 1 + 9;
+// field's tag, the message length (at least one byte), the derivative and
+// the step (tag + 8 bytes each) and the status (tag + 1 byte; never 0). The
+// message of a failed derivative is not counted (the response is measured
+// again before it is sent).
+constexpr uint64_t kSensitivityFixedBytes = 1 + 1 + 9 + 9 + 2;
 // An EvaluateResult in EvaluateResponse.results and its Summary in it: tags
 // and lengths (at least one byte each).
 constexpr uint64_t kResultFixedBytes = 2 + 2;

@@ -24,7 +24,7 @@ if(TARGET swingplate-solve)
   list(APPEND env SWINGPLATE_SOLVE=$<TARGET_FILE:swingplate-solve>)
 endif()
 foreach(suite calls errors streams sweeps jobs round_robin cpp_equality examples packaging local_server auth
-              model_api history_layout buf_curl)
+              model_api history_layout buf_curl sensitivities)
   add_test(NAME python.${suite}
            COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py)
   set_tests_properties(python.${suite} PROPERTIES ENVIRONMENT "${env}" TIMEOUT 180)

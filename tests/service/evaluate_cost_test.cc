@@ -30,8 +30,9 @@ TEST(EvaluateCostTest, TheEstimateIsTheResponseSizeWithoutTheSummaries) {
   EXPECT_EQ(cost.runs, 2u * 7u);
   EXPECT_EQ(cost.sensitivities, 24u);
   // The response those counts describe, with empty summaries and nonzero
-  // derivatives: the estimate is a lower bound, short only by the length
-  // bytes beyond the first of each result (at most 2 here).
+  // derivatives that succeeded (status OK, a step): the estimate is a lower
+  // bound, short only by the length bytes beyond the first of each result
+  // (at most 2 here).
   v1::EvaluateResponse response;
   for (const v1::Scenario& s : request.scenarios()) {
     v1::EvaluateResult* result = response.add_results();
@@ -42,6 +43,8 @@ TEST(EvaluateCostTest, TheEstimateIsTheResponseSizeWithoutTheSummaries) {
         x->set_output(o);
         x->set_parameter(p);
         x->set_derivative(1.5);
+        x->set_status(v1::RUN_STATUS_OK);
+        x->set_step(2e-4);
       }
     }
   }

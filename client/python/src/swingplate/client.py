@@ -54,12 +54,24 @@ def _decode_health_response(data: bytes) -> str:
 
 
 class Evaluation(NamedTuple):
-    """One scenario's Evaluate result: summary (Summary message) and
-    sensitivities {(output, parameter as requested): d output / d parameter}."""
+    """One scenario's Evaluate result: summary (Summary message),
+    sensitivities {(output, parameter as requested): d output / d parameter}
+    (NaN where a perturbed run failed) and reports {(output, parameter):
+    Sensitivity message} with each derivative's status, message and step."""
 
     summary: scenario_pb2.Summary
     sensitivities: Dict[Tuple[str, str], float]
     aliases: Mapping[str, str] = {}  # the server's (Client.model.aliases), for derivative()
+    reports: Mapping[Tuple[str, str], service_pb2.Sensitivity] = {}
+
+    def report(self, output: str, parameter: str) -> service_pb2.Sensitivity:
+        """The Sensitivity message of d output / d parameter: .status
+        (RUN_STATUS_OK, or why the derivative is NaN), .message, .step."""
+        wanted = canonical_path(parameter, self.aliases)
+        for (o, p), value in self.reports.items():
+            if o == output and canonical_path(p, self.aliases) == wanted:
+                return value
+        raise KeyError((output, parameter))
 
     def derivative(self, output: str, parameter: str) -> float:
         """d output / d parameter; the parameter by path or by any of the server's aliases."""
@@ -74,7 +86,8 @@ class Evaluation(NamedTuple):
     def to_dict(self) -> dict:
         """{"summary": to_dict(summary), "sensitivities": [{"output", "parameter", "derivative"}]}."""
         return {"summary": to_dict(self.summary),
-                "sensitivities": [{"output": o, "parameter": p, "derivative": d}
+                "sensitivities": [to_dict(s) for s in self.reports.values()] or
+                                 [{"output": o, "parameter": p, "derivative": d}
                                   for (o, p), d in self.sensitivities.items()]}
 
 
@@ -224,7 +237,8 @@ class Client:
             except grpc.RpcError as error:
                 raise from_rpc_error(error, "Evaluate") from None
             return [Evaluation(r.summary, {(s.output, s.parameter): s.derivative for s in r.sensitivities},
-                               aliases) for r in response.results]
+                               aliases, {(s.output, s.parameter): s for s in r.sensitivities})
+                    for r in response.results]
 
         if len(groups) == 1:
             results = call(groups[0])

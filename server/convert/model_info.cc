@@ -1,11 +1,27 @@
 #include "convert/model_info.h"
 
+#include <cmath>
+
 #include "convert/field_paths.h"
 #include "convert/parameter_specs.h"
 #include "solver/channels.h"
 #include "solver/parameters.h"
 
 namespace swingplate::convert {
+
+double TypicalScale(std::string_view canonical_path) {
+  // Dl = +-0.1 mm is the paper's design variant (docs/model.md items 3-4);
+  // Db and L1's offset shift the same lengths.
+  constexpr double kDesignVariantM = 1e-4;
+  for (std::string_view offset :
+       {"model.delta_l_m", "model.delta_b_m", "initial.equilibrium.l1_offset_m"}) {
+    if (canonical_path == offset) return kDesignVariantM;
+  }
+  const v1::Scenario as_printed;
+  Result<double> value = GetScenarioNumber(as_printed, canonical_path);
+  if (value.ok() && *value != 0 && std::isfinite(*value)) return std::abs(*value);
+  return 1.0;
+}
 
 v1::ModelInfo BuildModelInfo() {
   v1::ModelInfo info;
@@ -23,6 +39,7 @@ v1::ModelInfo BuildModelInfo() {
     p.set_min(spec.min);
     p.set_max(spec.max);
     p.set_min_exclusive(spec.min_exclusive);
+    p.set_typical_scale(TypicalScale(spec.path));
     p.set_description(spec.max_exclusive ? spec.description + " (the maximum is exclusive)"
                                          : spec.description);
   }

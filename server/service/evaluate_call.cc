@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "convert/field_paths.h"
+#include "convert/model_info.h"
 #include "convert/scenario_conversion.h"
 #include "service/call_guard.h"
 #include "service/call_log.h"
@@ -186,7 +187,8 @@ class EvaluateReactor final : public grpc::ServerUnaryReactor {
       return;
     }
     const double v = *value;
-    const double h = v == 0 ? relative_step : relative_step * std::abs(v);
+    // `path` is canonical; at 0 the step is relative to the parameter's scale.
+    const double h = relative_step * (v == 0 ? convert::TypicalScale(path) : std::abs(v));
     auto perturbed = [&](double x) -> std::optional<size_t> {
       v1::Scenario copy = message;
       if (!convert::SetScenarioNumber(&copy, path, x, field).ok()) return std::nullopt;

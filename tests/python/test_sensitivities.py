@@ -37,3 +37,17 @@ def test_an_output_a_run_does_not_report_is_named(client):
     e = client.evaluate(PAPER, sensitivity={"parameters": ["c"], "outputs": ["members.N2.maximum_n"]})
     report = e.report("members.N2.maximum_n", "c")
     assert report.status == OK and math.isfinite(report.derivative)
+
+
+def test_the_default_step_at_zero_is_relative_to_the_parameters_scale(client):
+    scales = {p.field: p.typical_scale for p in client.info().parameters}
+    assert scales["model.delta_l_m"] == 1e-4 and scales["model.stiffness_n_per_m"] == 5e8
+    sensitivity = {"parameters": ["dl"], "outputs": ["delta_phi1_percent"]}
+    default = client.evaluate(PAPER, sensitivity=sensitivity).report("delta_phi1_percent", "dl")
+    assert default.status == OK and default.step == 2 * 1e-4 * scales["model.delta_l_m"]  # not 2e-4 m
+    # A step 100 times larger (still far inside the design range) gives the same slope; the old
+    # absolute 1e-4 m spanned the whole range (issue 11: 69675 instead of 1.87).
+    wider = client.evaluate(PAPER, sensitivity=dict(sensitivity, relative_step=1e-2)).report("delta_phi1_percent", "dl")
+    assert abs(default.derivative - wider.derivative) < 1e-3 * abs(wider.derivative)
+    coarse = client.evaluate(PAPER, sensitivity=dict(sensitivity, relative_step=0.5)).report("delta_phi1_percent", "dl")
+    assert abs(coarse.derivative) > 100 * abs(default.derivative)

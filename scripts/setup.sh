@@ -16,7 +16,7 @@ PACKAGES=(
   openssl
   python3 python3-venv python3-pip python3-setuptools python3-wheel
   python3-grpcio python3-protobuf python3-numpy python3-pytest python3-pytest-timeout
-  python3-matplotlib python3-scipy python3-tqdm python3-yaml python3-pandas
+  python3-matplotlib python3-scipy python3-tqdm python3-yaml python3-pandas python3-xarray
   chromium chromium-driver python3-selenium
 )
 # npm: the machine's own Node.js when it has one, else Debian's.

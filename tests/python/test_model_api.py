@@ -157,3 +157,19 @@ def test_pyproject_declares_its_dependencies():
     names = {d.split(">")[0].split("=")[0].split("<")[0].strip() for d in project["dependencies"]}
     assert names == {"grpcio", "protobuf", "numpy"}
     assert any(d.startswith("pandas") for d in project["optional-dependencies"]["dataframe"])
+
+
+def test_to_xarray_is_the_sweep_grid(client):
+    pytest.importorskip("xarray")
+    sweep = client.sweep(base=PAPER, axes={"c": [1e8, 3e8, 5e8], "dl": [0.0, 1e-4]})
+    ds = sweep.to_xarray()
+    assert dict(ds.sizes) == {"model.stiffness_n_per_m": 3, "model.delta_l_m": 2}
+    assert ds.attrs["units"]["model.delta_l_m"] == "m"
+    grid = ds["delta_phi1_percent"].values
+    assert np.array_equal(grid.ravel(), sweep.column("delta_phi1_percent"))  # last axis fastest
+    assert ds["delta_phi1_percent"].sel({"model.stiffness_n_per_m": 3e8, "model.delta_l_m": 1e-4}).item() == \
+        sweep[3].summary.delta_phi1_percent
+    assert ds["status"].values.shape == (3, 2)
+    zipped = client.sweep(base=PAPER, axes={"c": [1e8, 3e8], "dl": [0.0, 1e-4]}, zip=True)
+    with pytest.raises(ValueError, match="not a full Cartesian grid"):
+        zipped.to_xarray()

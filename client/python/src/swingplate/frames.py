@@ -13,6 +13,7 @@ Thread safety: pure functions.
 """
 from __future__ import annotations
 
+import itertools
 from typing import Any, Dict, Iterable, List, Mapping, Sequence
 
 from google.protobuf.message import Message
@@ -35,6 +36,39 @@ def _scalar(field, value: Any) -> Any:
         item = field.enum_type.values_by_number.get(value)
         return item.name if item is not None else value
     return value
+
+
+def xarray():
+    """The xarray module, or ImportError saying how to install it."""
+    try:
+        import xarray as module
+    except ImportError as error:
+        raise ImportError("to_xarray() needs xarray, which is not installed: on Debian `apt-get install "
+                          "python3-xarray`, else `pip install xarray`") from error
+    return module
+
+
+def grid_dataset(df, axes: Sequence[str], attrs: Mapping[str, Any] = None):
+    """An xarray.Dataset of a DataFrame whose rows are a full Cartesian grid
+    of `axes` in sweep order (last axis fastest): one dimension per axis,
+    its coordinate the axis values; every other scalar column a variable.
+    ValueError when the rows are no such grid."""
+    xr = xarray()
+    if not axes:
+        raise ValueError("a sweep over a list of scenarios has no grid (no axes)")
+    coords = {a: list(dict.fromkeys(df[a].tolist())) for a in axes}
+    shape = tuple(len(v) for v in coords.values())
+    grid = list(itertools.product(*coords.values()))
+    rows = [tuple(r) for r in df[list(axes)].itertuples(index=False)]
+    if rows != grid:
+        raise ValueError(f"the points are not a full Cartesian grid of {list(axes)} in sweep order "
+                         f"(a zipped sweep or a point range): use to_dataframe()")
+    variables = {}
+    for column in df.columns:
+        if column in axes or any(isinstance(v, tuple) for v in df[column]):
+            continue
+        variables[column] = (list(axes), df[column].to_numpy().reshape(shape))
+    return xr.Dataset(variables, coords=coords, attrs=dict(attrs or {}))
 
 
 def flatten(message: Message, prefix: str = "", row: Dict[str, Any] = None) -> Dict[str, Any]:
@@ -79,4 +113,4 @@ def frame(rows: Sequence[Mapping[str, Any]], columns: Sequence[str], index: Sequ
     return df
 
 
-__all__ = ["flatten", "frame", "pandas", "union_columns"]
+__all__ = ["flatten", "frame", "grid_dataset", "pandas", "union_columns", "xarray"]

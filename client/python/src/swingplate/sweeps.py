@@ -224,6 +224,17 @@ class SweepResult(Sequence[Point]):
         return frames.frame(rows, frames.union_columns(rows, axes), [p.index for p in self.points],
                             attrs={"units": units})
 
+    def to_xarray(self):
+        """The sweep's grid as an xarray.Dataset: one dimension per axis (its
+        coordinate the axis' values), every scalar summary column of
+        to_dataframe() a variable over them (ds["delta_phi1_percent"].sel(
+        {"model.stiffness_n_per_m": 5e8})); attrs["units"] the axes' units.
+        Cartesian sweeps only (ValueError for zipped axes, a partial point
+        range or a list of scenarios). Needs xarray (Debian python3-xarray)."""
+        frames.xarray()
+        df = self.to_dataframe()
+        return frames.grid_dataset(df, self.fields, attrs=df.attrs)
+
     def __repr__(self) -> str:
         return f"SweepResult({len(self.points)} points, fields={self.fields})"
 

@@ -30,6 +30,14 @@ double UnixNow() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
+// A job that ends (failed, cancelled) keeps its progress but no estimate of
+// the time left (a cancelled job's JSON showed one).
+void EndJob(v1::Job* job, v1::JobState state) {
+  job->set_state(state);
+  job->set_finished_unix_s(UnixNow());
+  job->mutable_progress()->clear_estimated_remaining_s();
+}
+
 std::string NewJobId() {
   static Mutex mu;
   static std::mt19937_64 rng{std::random_device{}()};
@@ -303,9 +311,8 @@ Status JobManager::Start(const StoredJob& stored) {
   PointOptions options;
   v1::Job job = stored.job;
   if (grpc::Status s = BuildJobPlan(stored.request, env_->limits, &plan, &options); !s.ok()) {
-    job.set_state(v1::JOB_STATE_FAILED);
+    EndJob(&job, v1::JOB_STATE_FAILED);
     job.set_error(s.error_message());
-    job.set_finished_unix_s(UnixNow());
     return store_->UpdateJob(job);
   }
   Result<std::vector<uint64_t>> stored_points = store_->StoredPointIndices(job.job_id());
@@ -398,9 +405,8 @@ void JobManager::Finished(const std::shared_ptr<RunningJob>& job, bool stopped) 
     job_id = job->job.job_id();
     if (!job->paused && !job->cancelled) {
       if (!job->error.empty()) {
-        job->job.set_state(v1::JOB_STATE_FAILED);
+        EndJob(&job->job, v1::JOB_STATE_FAILED);
         job->job.set_error(job->error);
-        job->job.set_finished_unix_s(UnixNow());
       } else if (!stopped) {
         job->job.set_state(v1::JOB_STATE_SUCCEEDED);
         *job->job.mutable_progress() = job->clock.Make(job->done);
@@ -443,8 +449,7 @@ grpc::Status JobManager::Cancel(const std::string& job_id, v1::Job* out) {
       MutexLock lock(&running->mu);
       if (!IsTerminal(running->job.state())) {
         running->cancelled = true;
-        running->job.set_state(v1::JOB_STATE_CANCELLED);
-        running->job.set_finished_unix_s(UnixNow());
+        EndJob(&running->job, v1::JOB_STATE_CANCELLED);
         if (Status s = store_->UpdateJob(running->job); !s.ok()) return FromStore(s);
       }
       running->stop.store(true);
@@ -461,8 +466,7 @@ grpc::Status JobManager::Cancel(const std::string& job_id, v1::Job* out) {
     return grpc::Status(grpc::StatusCode::NOT_FOUND, "job_id: no job " + Excerpt(job_id));
   v1::Job job = (*stored)->job;
   if (!IsTerminal(job.state())) {
-    job.set_state(v1::JOB_STATE_CANCELLED);
-    job.set_finished_unix_s(UnixNow());
+    EndJob(&job, v1::JOB_STATE_CANCELLED);
     if (Status s = store_->UpdateJob(job); !s.ok()) return FromStore(s);
     Notify(job_id);
   }

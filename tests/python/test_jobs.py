@@ -62,6 +62,17 @@ def test_cancel_stops_a_job(client):
     assert final.progress.done < 3000
 
 
+def test_a_job_cancelled_while_running_states_no_time_left(client):
+    job = client.jobs.submit(base=PAPER, axes={"stiffness": swingplate.linear(5e7, 6.5e8, 3000)})
+    for update in client.jobs.watch(job.job_id):
+        if update.job.progress.done > 0 and update.job.progress.estimated_remaining_s > 0:
+            break  # running, with an estimate
+    cancelled = client.jobs.cancel(job.job_id)
+    final = client.jobs.wait(job.job_id)
+    assert final.state == service_pb2.JOB_STATE_CANCELLED and 0 < final.progress.done < 3000
+    assert cancelled.progress.estimated_remaining_s == 0 and final.progress.estimated_remaining_s == 0
+
+
 def test_watch_resumes_after_the_server_crashes(tmp_path):
     server = start_server(tmp_path)
     try:

@@ -72,6 +72,7 @@ void ProgressBar::Update(uint64_t done, uint64_t total) {
     if (done < total && drawn_ && now - last_draw_ < std::chrono::milliseconds(100)) return;
     last_draw_ = now;
     drawn_ = true;
+    final_drawn_ = done >= total;
     out_ << "\r\033[K" << Line(done, total, elapsed) << std::flush;
     return;
   }
@@ -91,9 +92,14 @@ void ProgressBar::Finish() {
   finished_ = true;
   if (!drawn_) return;
   if (terminal_) {
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    out_ << "\r\033[K" << Line(done_, total_, elapsed) << "\n" << std::flush;
+    // The final line is drawn once: redrawing it printed it twice wherever
+    // \r does not return (logs, `script`, CI consoles).
+    if (!final_drawn_) {
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+      out_ << "\r\033[K" << Line(done_, total_, elapsed);
+    }
+    out_ << "\n" << std::flush;
   }
 }
 

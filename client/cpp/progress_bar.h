@@ -41,6 +41,7 @@ class ProgressBar {
   uint64_t total_ = 0;
   int last_tenth_ = -1;
   bool drawn_ = false;
+  bool final_drawn_ = false;  // the line on screen already shows done == total
   bool finished_ = false;
 };
 

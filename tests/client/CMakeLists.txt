@@ -2,6 +2,13 @@
 # swingplate-server (started on a free port by conftest.py, via the Python
 # package's LocalServer), driven by pytest: run, sweep with CSV output, jobs
 # lifecycle, reproduce vs the local tool, usage errors and exit codes.
+# Unit tests of the CLI library's parts (GoogleTest).
+if(TARGET swingplate_cli)
+  add_executable(client_cli_test progress_bar_test.cc)
+  target_link_libraries(client_cli_test PRIVATE swingplate_cli GTest::gtest_main)
+  target_compile_options(client_cli_test PRIVATE ${SWINGPLATE_WARNINGS})
+  gtest_discover_tests(client_cli_test DISCOVERY_TIMEOUT 60)
+endif()
 get_property(package_dir GLOBAL PROPERTY SWINGPLATE_PYTHON_PACKAGE_DIR)
 if(NOT package_dir OR NOT TARGET swingplate-server OR NOT TARGET swingplate)
   message(STATUS "tests/client: needs swingplate, swingplate-server and the Python package; skipped")

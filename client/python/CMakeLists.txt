@@ -82,4 +82,14 @@ add_custom_command(
   VERBATIM)
 list(APPEND outputs ${rpc_outputs})
 
+# Where this build put swingplate-server: LocalServer's last resort, so a
+# package installed from this build (a venv outside the repository) starts
+# the build's server without $SWINGPLATE_SERVER or PATH.
+if(TARGET swingplate-server)
+  file(GENERATE OUTPUT ${PACKAGE_SRC}/swingplate/_build.py CONTENT
+"\"\"\"Written by the build (client/python/CMakeLists.txt): its swingplate-server.\"\"\"
+SERVER_BINARY = \"$<TARGET_FILE:swingplate-server>\"
+")
+endif()
+
 add_custom_target(swingplate_python ALL DEPENDS ${outputs})

@@ -43,3 +43,15 @@ def test_pip_install_into_a_venv(tmp_path, server):
     site = package.parent
     assert not (site / "google" / "rpc").exists() and not (site / "grpc" / "health").exists()
     assert sys.version_info >= (3, 9)
+    # Outside the repository, with neither $SWINGPLATE_SERVER nor the server on PATH, an
+    # example starts the server of the build the package came from.
+    examples = tmp_path / "examples"
+    shutil.copytree(Path(__file__).resolve().parents[2] / "client" / "python" / "examples", examples)
+    bare = {k: v for k, v in env.items() if k != "SWINGPLATE_SERVER"}
+    bare["PATH"] = "/usr/bin:/bin"
+    png = tmp_path / "live.png"
+    done = subprocess.run([str(python), str(examples / "live_plot.py"), "--output", str(png), "--frames", "2",
+                           "--batch-size", "128"], capture_output=True, text=True, env=bare, cwd=tmp_path,
+                          timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert png.is_file() and "started " in done.stderr

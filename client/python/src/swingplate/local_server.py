@@ -4,7 +4,8 @@ for tests, examples and notebooks. It runs `swingplate-server --listen
 
 The binary is `binary`, else $SWINGPLATE_SERVER, else swingplate-server on
 PATH, else build*/server/tools/server/swingplate-server under the current
-directory or the repository this file was installed from.
+directory or the repository this file was installed from, else the server of
+the build the package was made by (swingplate/_build.py, written by CMake).
 
 On Linux the server gets SIGTERM when the process (strictly: the thread)
 that started it dies, so a killed test run leaves no servers behind; start it
@@ -43,6 +44,7 @@ def _die_with_parent_prefix() -> List[str]:
 
 
 def find_server_binary(binary: Optional[str] = None) -> str:
+    """The swingplate-server executable to start (the order is in the module docstring)."""
     candidates: List[Path] = []
     if binary:
         candidates.append(Path(binary))
@@ -53,6 +55,11 @@ def find_server_binary(binary: Optional[str] = None) -> str:
         candidates.append(Path(on_path))
     for root in [Path.cwd(), *Path(__file__).resolve().parents]:
         candidates += sorted(root.glob(f"build*/server/tools/server/{_BINARY}"))
+    try:  # the build this package came from (installed outside the repository)
+        from swingplate._build import SERVER_BINARY
+        candidates.append(Path(SERVER_BINARY))
+    except ImportError:
+        pass
     for c in candidates:
         if c.is_file() and os.access(c, os.X_OK):
             return str(c)

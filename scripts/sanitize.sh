@@ -50,12 +50,17 @@ fi
 # the service tests start as a child process.
 mapfile -t tests < <(cmake --build "$BUILD" --target help |
   sed -n 's/^\(common_test\|solver_[a-z_]*test\|convert_test\|service_[a-z_]*_test\): .*/\1/p' | sort)
+if [ "$mode" = tsan ]; then
+  # The allocation test replaces operator new, which TSan's runtime defines
+  # too (the link fails); it counts allocations, which has no race to find.
+  mapfile -t tests < <(printf '%s\n' "${tests[@]}" | grep -vx solver_allocation_test)
+fi
 targets=(swingplate-server "${tests[@]}")
 cmake --build "$BUILD" -j2 --target "${targets[@]}"
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}
+export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tests/tsan.supp}
 logs="$BUILD/sanitize-logs"
 mkdir -p "$logs"
 failed=()

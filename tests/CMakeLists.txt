@@ -1,5 +1,5 @@
 include(GoogleTest)
-set(_suites common solver convert service client python deploy dashboard install layers)
+set(_suites common solver convert service client python deploy dashboard proto install layers)
 if(SWINGPLATE_SOLVER_ONLY)
   set(_suites common solver install)
 endif()

@@ -17,10 +17,14 @@ set(env
 if(TARGET swingplate)
   list(APPEND env SWINGPLATE_CLI=$<TARGET_FILE:swingplate>)
 endif()
+if(EXISTS ${PROJECT_SOURCE_DIR}/tools/buf/node_modules/.bin/buf)
+  list(APPEND env SWINGPLATE_BUF=${PROJECT_SOURCE_DIR}/tools/buf/node_modules/.bin/buf)
+endif()
 if(TARGET swingplate-solve)
   list(APPEND env SWINGPLATE_SOLVE=$<TARGET_FILE:swingplate-solve>)
 endif()
-foreach(suite calls errors streams sweeps jobs round_robin cpp_equality examples packaging local_server auth)
+foreach(suite calls errors streams sweeps jobs round_robin cpp_equality examples packaging local_server auth
+              model_api history_layout buf_curl sensitivities)
   add_test(NAME python.${suite}
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py)
   set_tests_properties(python.${suite} PROPERTIES ENVIRONMENT "${env}" TIMEOUT 180)

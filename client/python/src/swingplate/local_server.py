@@ -4,7 +4,8 @@ for tests, examples and notebooks. It runs `swingplate-server --listen
 
 The binary is `binary`, else $SWINGPLATE_SERVER, else swingplate-server on
 PATH, else build*/server/tools/server/swingplate-server under the current
-directory or the repository this file was installed from.
+directory or the repository this file was installed from, else the server of
+the build the package was made by (swingplate/_build.py, written by CMake).
 
 On Linux the server gets SIGTERM when the process (strictly: the thread)
 that started it dies, so a killed test run leaves no servers behind; start it
@@ -43,6 +44,7 @@ def _die_with_parent_prefix() -> List[str]:
 
 
 def find_server_binary(binary: Optional[str] = None) -> str:
+    """The swingplate-server executable to start (the order is in the module docstring)."""
     candidates: List[Path] = []
     if binary:
         candidates.append(Path(binary))
@@ -53,6 +55,11 @@ def find_server_binary(binary: Optional[str] = None) -> str:
         candidates.append(Path(on_path))
     for root in [Path.cwd(), *Path(__file__).resolve().parents]:
         candidates += sorted(root.glob(f"build*/server/tools/server/{_BINARY}"))
+    try:  # the build this package came from (installed outside the repository)
+        from swingplate._build import SERVER_BINARY
+        candidates.append(Path(SERVER_BINARY))
+    except ImportError:
+        pass
     for c in candidates:
         if c.is_file() and os.access(c, os.X_OK):
             return str(c)
@@ -60,6 +67,12 @@ def find_server_binary(binary: Optional[str] = None) -> str:
 
 
 class LocalServer:
+    """A swingplate-server process on a free loopback port (see the module
+    docstring): `with LocalServer() as server: Client(server.target)`.
+    binary: the executable (found as find_server_binary does); db: the job
+    database file (default: in a temporary directory); args: more server
+    flags; env: its environment."""
+
     def __init__(self, binary: Optional[str] = None, *, db: Optional[str] = None, port: int = 0,
                  args: Sequence[str] = (), startup_timeout: float = 30.0, env: Optional[dict] = None):
         self.binary = find_server_binary(binary)
@@ -78,6 +91,7 @@ class LocalServer:
 
     @property
     def target(self) -> str:
+        """The address to give Client ("127.0.0.1:PORT")."""
         return f"127.0.0.1:{self.port}"
 
     def start(self) -> "LocalServer":
@@ -109,6 +123,7 @@ class LocalServer:
         return self
 
     def log(self) -> str:
+        """The server's stderr so far (its log), "" if unreadable."""
         try:
             return Path(self.log_path).read_text(errors="replace")
         except OSError:
@@ -133,6 +148,7 @@ class LocalServer:
         return self.process.wait()
 
     def close(self) -> None:
+        """Stops the server and removes its temporary directory and log."""
         self.stop()
         if self._tmp is not None:
             self._tmp.cleanup()
@@ -149,6 +165,7 @@ class LocalServer:
         self.close()
 
     def wait_exit(self, timeout: float) -> Optional[int]:
+        """Waits up to `timeout` s for the process to end by itself; its exit code, or None."""
         deadline = time.monotonic() + timeout
         while self.process is not None and self.process.poll() is None and time.monotonic() < deadline:
             time.sleep(0.02)

@@ -116,7 +116,9 @@ def test_compose_figure4_client_reproduces_figure4(container, image_env):
            "SWINGPLATE_TARGET": f"ipv4:127.0.0.1:{image_env['SWINGPLATE_PORT']}"}
     done = subprocess.run(service["command"], env=env, capture_output=True, text=True, timeout=60)
     assert done.returncode == 0, done.stderr
-    rows = list(csv.DictReader(io.StringIO(done.stdout)))
+    reader = csv.DictReader(io.StringIO(done.stdout))
+    assert "delta_phi1_percent [%]" in reader.fieldnames  # CSV headers carry units (README)
+    rows = [{k.split(" [")[0]: v for k, v in r.items()} for r in reader]
     points = int(env["FIGURE4_POINTS"])
     assert len(rows) == 5 * points
     curves = {n: [r for r in rows if r["curve"] == str(n)] for n in range(1, 6)}

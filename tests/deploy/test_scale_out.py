@@ -49,7 +49,9 @@ def reference(cli_binary, replicas):
 
 
 def test_reference_sweep_is_the_paper_physics(reference):
-    rows = list(csv.DictReader(io.StringIO(reference)))
+    reader = csv.DictReader(io.StringIO(reference))
+    assert "delta_phi1_percent [%]" in reader.fieldnames  # CSV headers carry units (README)
+    rows = [{k.split(" [")[0]: v for k, v in r.items()} for r in reader]
     assert [int(r["index"]) for r in rows] == list(range(POINTS))
     assert all(r["status"] == "OK" for r in rows)
     by_curve = {v: [r for r in rows if float(r["model.delta_l_m"]) == float(v)] for v in CURVE_VALUES}

@@ -39,7 +39,9 @@ cmake -S . -B "$BUILD" -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 \
   "${launcher[@]}" >/dev/null
 
 if [ "$mode" = tsa ]; then
-  # Every library with a lock, and the headers they include (stream_outlet.h).
+  # Every library with a lock, and the headers they include (stream_outlet.h),
+  # compiled to objects; scripts/thread_safety.py (run by scripts/test.sh)
+  # checks the same sources syntax-only from the main build's commands.
   cmake --build "$BUILD" -j2 --target swingplate_service
   echo "sanitize: tsa: the service compiles without thread-safety warnings"
   exit 0
@@ -66,7 +68,9 @@ mkdir -p "$logs"
 failed=()
 for name in "${tests[@]}"; do
   start=$SECONDS
-  if "$(find "$BUILD/tests" -name "$name" -type f -executable | head -n 1)" "$@" >"$logs/$name.log" 2>&1; then
+  # A finding in a child server halts it; the binary must not wait forever.
+  if timeout 900 "$(find "$BUILD/tests" -name "$name" -type f -executable | head -n 1)" "$@" \
+    >"$logs/$name.log" 2>&1; then
     echo "sanitize: $mode: $name passed ($((SECONDS - start)) s)"
   else
     echo "sanitize: $mode: $name FAILED ($((SECONDS - start)) s), log $logs/$name.log"

@@ -278,6 +278,16 @@ TEST_F(PostgresStoreTest, TheServerReconnectsWhenTheDatabaseComesBack) {
   EXPECT_EQ(after.state(), v1::JOB_STATE_SUCCEEDED);
 }
 
+// A job point of about 20 ms (20,000 steps): a job of such points is still
+// running when the test stops its database or its server (50-step points
+// all finished within one poll on a quiet machine).
+v1::Scenario SlowPoint() {
+  v1::Scenario slow = ScenarioMessage(2);
+  slow.mutable_model()->set_friction_radius_m(0);
+  slow.mutable_solver()->set_step_s(1e-4);
+  return slow;
+}
+
 // The database stopped (as a crash) while a job runs and started again a
 // second later: the job pauses (its points cannot be stored), resumes when
 // the database answers and ends with every point exactly once.
@@ -288,7 +298,7 @@ TEST_F(PostgresStoreTest, TheDatabaseRestartingMidJobLosesAndDuplicatesNoPoint) 
   constexpr uint32_t kPoints = 200;
   v1::SubmitJobRequest request;
   request.set_request_id("restart");
-  *request.mutable_sweep() = LinearSweep(ScenarioMessage(0.05), "stiffness", 1e8, 6e8, kPoints);
+  *request.mutable_sweep() = LinearSweep(SlowPoint(), "stiffness", 1e8, 6e8, kPoints);
   v1::Job job;
   grpc::ClientContext submit;
   ASSERT_TRUE(server.jobs().SubmitJob(&submit, request, &job).ok());
@@ -323,7 +333,7 @@ TEST_F(PostgresStoreTest, AServerStartedWhileTheDatabaseIsDownResumesJobsWhenItI
   options.db_path = uri_;
   v1::SubmitJobRequest request;
   request.set_request_id("left");
-  *request.mutable_sweep() = LinearSweep(ScenarioMessage(0.05), "stiffness", 1e8, 6e8, 100);
+  *request.mutable_sweep() = LinearSweep(SlowPoint(), "stiffness", 1e8, 6e8, 100);
   v1::Job job;
   {
     InProcessServer first(options);

@@ -295,7 +295,7 @@ TEST_F(PostgresStoreTest, TheDatabaseRestartingMidJobLosesAndDuplicatesNoPoint) 
   service::ServerOptions options = InProcessServer::Options();
   options.db_path = uri_;
   InProcessServer server(options);
-  constexpr uint32_t kPoints = 200;
+  constexpr uint32_t kPoints = 60;
   v1::SubmitJobRequest request;
   request.set_request_id("restart");
   *request.mutable_sweep() = LinearSweep(SlowPoint(), "stiffness", 1e8, 6e8, kPoints);

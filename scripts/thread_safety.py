@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""clang's thread-safety analysis (-Wthread-safety, as errors) of every file
-that uses the annotated locks (common/sync/mutex.h): the service's sources,
+"""clang's thread-safety analysis (-Wthread-safety, as errors) of the files
+that use the annotated locks (common/sync/mutex.h): every service source,
 compiled syntax-only by clang++-14 with the main build's own compile commands
 (BUILD_DIR/compile_commands.json, default build/). No objects, no second
 build tree: about a minute on two cores, so scripts/test.sh runs it.
@@ -32,15 +32,10 @@ def clang_command(entry):
     return out + FLAGS, entry["directory"]
 
 
-def uses_locks(path):
-    text = Path(path).read_text()
-    return "sync/mutex.h" in text or "GUARDED_BY" in text or "service/" in path
-
-
 def main():
     build = Path(sys.argv[1] if len(sys.argv) > 1 else "build")
     entries = [e for e in json.loads((build / "compile_commands.json").read_text())
-               if "/server/service/" in e["file"] and uses_locks(e["file"])]
+               if "/server/service/" in e["file"]]
     if not entries:
         print(f"thread-safety: no service sources in {build}/compile_commands.json", file=sys.stderr)
         return 1
